@@ -1,0 +1,75 @@
+//! Subcommands, one file each. Exit codes: 0 success, 1 failure writing output or other
+//! runtime error, 2 bad input (scene file or arguments), 3 the engine diverged.
+
+mod linear;
+mod modes;
+mod run;
+
+use clap::{Parser, Subcommand};
+
+/// Ride dynamics of a half car: analytic 2-DOF model and Rapier engine model side by side.
+#[derive(Debug, Parser)]
+#[command(name = "halfcar", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Natural frequencies, mode shapes, damping and design criteria of the linear model.
+    Modes(modes::Args),
+    /// Time response of the linear model to the scene's road.
+    Linear(linear::Args),
+    /// Frequency response of the linear model, with the wheelbase delay.
+    Frf(linear::FrfArgs),
+    /// Run the scene in the Rapier engine.
+    Run(run::Args),
+}
+
+/// Bad command-line input discovered after parsing (exit code 2).
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+pub struct UsageError(pub String);
+
+/// Parses the command line, runs the subcommand, prints any error, and returns the exit code.
+pub fn run() -> i32 {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            let _ = e.print();
+            return if e.use_stderr() { 2 } else { 0 };
+        }
+    };
+    let result = match cli.command {
+        Command::Modes(a) => modes::run(a),
+        Command::Linear(a) => linear::run(a),
+        Command::Frf(a) => linear::run_frf(a),
+        Command::Run(a) => run::run(a),
+    };
+    match result {
+        Ok(()) => 0,
+        Err(e) => {
+            eprintln!("halfcar: error: {e:#}");
+            exit_code(&e)
+        }
+    }
+}
+
+fn exit_code(e: &anyhow::Error) -> i32 {
+    if e.downcast_ref::<halfcar::scene::LoadError>().is_some()
+        || e.downcast_ref::<UsageError>().is_some()
+    {
+        2
+    } else {
+        1
+    }
+}
+
+/// Prints a JSON value on stdout, pretty.
+pub fn print_json(value: &serde_json::Value) {
+    println!(
+        "{}",
+        serde_json::to_string_pretty(value).expect("a JSON value always serializes")
+    );
+}

@@ -1,0 +1,1 @@
+//! The half car in Rapier (to be built: issue 4).

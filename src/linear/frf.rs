@@ -1,0 +1,1 @@
+//! Frequency response of the linear model (to be built: issue 3).

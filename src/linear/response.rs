@@ -1,0 +1,1 @@
+//! Exact time response of the linear model (to be built: issue 3).

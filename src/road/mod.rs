@@ -1,0 +1,201 @@
+//! The road as geometry, in road coordinates: `s` is the distance along the track, m, from the
+//! front tyre's contact point at t = 0; heights are m above the flat ground.
+//!
+//! Every obstacle but the log is a height profile h(s). The log is a solid cylinder resting on
+//! the ground, which is not a height function where a small wheel meets its lower half, so it
+//! keeps its own exact geometry ([`Shape::Circle`]). The `pulse` obstacle is prescribed at the
+//! wheel centres; as a road it becomes the half-sine bump whose crossing at the scene speed
+//! gives the same front input ([`Shape::from_obstacle`]).
+
+use crate::scene::{Obstacle, Scene};
+
+/// One obstacle as geometry along the track.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Shape {
+    /// A solid circle (the log's cross-section) of `radius_m`, centre at (`centre_s_m`, radius).
+    Circle { centre_s_m: f64, radius_m: f64 },
+    /// A haversine bump h/2·(1 − cos 2π(s − start)/L).
+    Haversine { start_s_m: f64, height_m: f64, length_m: f64 },
+    /// A half sine h·sin(π(s − start)/L) (the pulse's road equivalent).
+    HalfSine { start_s_m: f64, height_m: f64, length_m: f64 },
+    /// A vertical step of `height_m` (negative = down) at `start_s_m`, level after.
+    Step { start_s_m: f64, height_m: f64 },
+    /// A rectangular hole `depth_m` deep from `start_s_m` for `length_m`.
+    Pothole { start_s_m: f64, depth_m: f64, length_m: f64 },
+    /// A linear rise of `height_m` over `length_m`, level after.
+    Ramp { start_s_m: f64, height_m: f64, length_m: f64 },
+    /// `count` waves A·(1 − cos 2π(s − start)/λ).
+    Washboard { start_s_m: f64, amplitude_m: f64, wavelength_m: f64, count: u32 },
+}
+
+impl Shape {
+    /// The road geometry of an obstacle. A pulse needs the scene speed (m/s) to become a
+    /// shape; at zero speed it has none and `None` is returned.
+    pub fn from_obstacle(o: &Obstacle, speed_m_s: f64) -> Option<Shape> {
+        Some(match *o {
+            Obstacle::Log { at_m, diameter_m } => Shape::Circle {
+                centre_s_m: at_m + diameter_m / 2.0,
+                radius_m: diameter_m / 2.0,
+            },
+            Obstacle::Bump { at_m, height_m, length_m } => Shape::Haversine {
+                start_s_m: at_m,
+                height_m,
+                length_m,
+            },
+            Obstacle::Step { at_m, height_m } => Shape::Step {
+                start_s_m: at_m,
+                height_m,
+            },
+            Obstacle::Pothole { at_m, depth_m, length_m } => Shape::Pothole {
+                start_s_m: at_m,
+                depth_m,
+                length_m,
+            },
+            Obstacle::Ramp { at_m, height_m, length_m } => Shape::Ramp {
+                start_s_m: at_m,
+                height_m,
+                length_m,
+            },
+            Obstacle::Washboard { at_m, amplitude_m, wavelength_m, count } => Shape::Washboard {
+                start_s_m: at_m,
+                amplitude_m,
+                wavelength_m,
+                count,
+            },
+            Obstacle::Pulse { amplitude_m, omega_rad_s, start_s, .. } => {
+                if speed_m_s <= 0.0 {
+                    return None;
+                }
+                Shape::HalfSine {
+                    start_s_m: speed_m_s * start_s,
+                    height_m: amplitude_m,
+                    length_m: std::f64::consts::PI * speed_m_s / omega_rad_s,
+                }
+            }
+        })
+    }
+
+    /// Where the shape begins and ends along the track, m. A step and a ramp end where
+    /// their change is complete.
+    pub fn extent_s_m(&self) -> (f64, f64) {
+        match *self {
+            Shape::Circle { centre_s_m, radius_m } => (centre_s_m - radius_m, centre_s_m + radius_m),
+            Shape::Haversine { start_s_m, length_m, .. }
+            | Shape::HalfSine { start_s_m, length_m, .. }
+            | Shape::Pothole { start_s_m, length_m, .. }
+            | Shape::Ramp { start_s_m, length_m, .. } => (start_s_m, start_s_m + length_m),
+            Shape::Step { start_s_m, .. } => (start_s_m, start_s_m),
+            Shape::Washboard { start_s_m, wavelength_m, count, .. } => {
+                (start_s_m, start_s_m + wavelength_m * count as f64)
+            }
+        }
+    }
+
+    /// Height of the top surface at `s_m`, m (for the circle: its upper half, 0 outside).
+    pub fn height_m(&self, s_m: f64) -> f64 {
+        use std::f64::consts::{PI, TAU};
+        match *self {
+            Shape::Circle { centre_s_m, radius_m } => {
+                let dx = s_m - centre_s_m;
+                if dx.abs() <= radius_m {
+                    radius_m + (radius_m * radius_m - dx * dx).sqrt()
+                } else {
+                    0.0
+                }
+            }
+            Shape::Haversine { start_s_m, height_m, length_m } => {
+                let u = s_m - start_s_m;
+                if (0.0..=length_m).contains(&u) {
+                    height_m / 2.0 * (1.0 - (TAU * u / length_m).cos())
+                } else {
+                    0.0
+                }
+            }
+            Shape::HalfSine { start_s_m, height_m, length_m } => {
+                let u = s_m - start_s_m;
+                if (0.0..=length_m).contains(&u) {
+                    height_m * (PI * u / length_m).sin()
+                } else {
+                    0.0
+                }
+            }
+            Shape::Step { start_s_m, height_m } => {
+                if s_m >= start_s_m {
+                    height_m
+                } else {
+                    0.0
+                }
+            }
+            Shape::Pothole { start_s_m, depth_m, length_m } => {
+                let u = s_m - start_s_m;
+                if u > 0.0 && u < length_m {
+                    -depth_m
+                } else {
+                    0.0
+                }
+            }
+            Shape::Ramp { start_s_m, height_m, length_m } => {
+                let u = s_m - start_s_m;
+                if u <= 0.0 {
+                    0.0
+                } else if u >= length_m {
+                    height_m
+                } else {
+                    height_m * u / length_m
+                }
+            }
+            Shape::Washboard { start_s_m, amplitude_m, wavelength_m, count } => {
+                let u = s_m - start_s_m;
+                if u >= 0.0 && u <= wavelength_m * count as f64 {
+                    amplitude_m * (1.0 - (TAU * u / wavelength_m).cos())
+                } else {
+                    0.0
+                }
+            }
+        }
+    }
+}
+
+/// The whole road of a scene: flat ground plus its obstacle shapes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Road {
+    /// The obstacles' shapes, in scene order (pulses included as half sines when speed > 0).
+    pub shapes: Vec<Shape>,
+}
+
+impl Road {
+    /// The road of a scene.
+    pub fn from_scene(scene: &Scene) -> Road {
+        let v = scene.run.speed_m_s();
+        Road {
+            shapes: scene
+                .obstacles
+                .iter()
+                .filter_map(|o| Shape::from_obstacle(o, v))
+                .collect(),
+        }
+    }
+
+    /// Surface height at `s_m`, m: the profile shapes add; a log stands on top of them as
+    /// the higher of the two.
+    pub fn height_m(&self, s_m: f64) -> f64 {
+        let mut profile = 0.0;
+        let mut solid = f64::NEG_INFINITY;
+        for shape in &self.shapes {
+            match shape {
+                Shape::Circle { .. } => {
+                    let (a, b) = shape.extent_s_m();
+                    if s_m >= a && s_m <= b {
+                        solid = solid.max(shape.height_m(s_m));
+                    }
+                }
+                _ => profile += shape.height_m(s_m),
+            }
+        }
+        if solid.is_finite() {
+            profile.max(solid)
+        } else {
+            profile
+        }
+    }
+}
