@@ -1,0 +1,75 @@
+//! `halfcar modes` end to end, and every shipped scene loads.
+
+use std::process::Command;
+
+fn halfcar(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_halfcar"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+#[test]
+fn every_scene_in_scenes_loads() {
+    let mut n = 0;
+    for entry in std::fs::read_dir("scenes").unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "toml") {
+            halfcar::Scene::load(&path).unwrap_or_else(|e| panic!("{e}"));
+            n += 1;
+        }
+    }
+    assert!(n >= 2, "found {n} scenes");
+}
+
+/// The JSON interface: keys in the order the issue specifies, the paper's numbers.
+#[test]
+fn modes_json_keys_and_values() {
+    let out = halfcar(&["modes", "scenes/baja-paper.toml", "--json"]);
+    assert_eq!(out.status.code(), Some(0));
+    let text = String::from_utf8(out.stdout).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let top: Vec<&str> = v.as_object().unwrap().keys().map(|k| k.as_str()).collect();
+    assert_eq!(&top[..3], ["modes", "axles", "criteria"]);
+    let modes = v["modes"].as_array().unwrap();
+    assert_eq!(modes.len(), 2);
+    let keys: Vec<&str> = modes[0].as_object().unwrap().keys().map(|k| k.as_str()).collect();
+    assert_eq!(
+        &keys[..6],
+        ["kind", "frequency_hz", "damped_frequency_hz", "damping_ratio", "amplitude_ratio_m", "node_x_m"]
+    );
+    assert_eq!(modes[0]["kind"], "pitch");
+    assert!((modes[0]["frequency_hz"].as_f64().unwrap() - 2.023).abs() < 5e-4);
+    assert!((modes[1]["node_x_m"].as_f64().unwrap() - 1.554).abs() < 5e-4);
+    for axle in ["front", "rear"] {
+        for key in ["stiffness_n_per_m", "damping_ns_per_m", "damping_ratio", "static_load_n"] {
+            assert!(v["axles"][axle][key].is_number(), "{axle}.{key}");
+        }
+    }
+    // M·g split by the axle distances: 103.5·9.81·0.630/1.338 N at the front.
+    let front = v["axles"]["front"]["static_load_n"].as_f64().unwrap();
+    assert!((front - 103.5 * 9.81 * 0.630 / 1.338).abs() < 1e-9);
+    for c in v["criteria"].as_array().unwrap() {
+        let keys: Vec<&str> = c.as_object().unwrap().keys().map(|k| k.as_str()).collect();
+        assert_eq!(&keys[..6], ["name", "value", "min", "max", "pass", "source"]);
+    }
+    let merling = v["criteria"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["name"].as_str().unwrap().contains("1.2"))
+        .unwrap();
+    // 2.765 / 2.023 = 1.37 > 1.2: the paper's car misses Merling's ratio.
+    assert_eq!(merling["pass"], false);
+}
+
+#[test]
+fn modes_table_and_usage_errors() {
+    let out = halfcar(&["modes", "scenes/baja-paper.toml"]);
+    assert_eq!(out.status.code(), Some(0));
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("pitch") && text.contains("2.023") && text.contains("behind"));
+    assert_eq!(halfcar(&["modes"]).status.code(), Some(2), "missing argument");
+    assert_eq!(halfcar(&["nonsense"]).status.code(), Some(2), "unknown subcommand");
+    assert_eq!(halfcar(&["--help"]).status.code(), Some(0));
+}

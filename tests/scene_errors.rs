@@ -1,0 +1,164 @@
+//! Bad scene input: every case gets one clear message on stderr naming the file and the
+//! key, and exit code 2 — never a panic. Runs the real binary.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const GOOD: &str = include_str!("../scenes/baja-log.toml");
+
+fn halfcar(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_halfcar"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn write(dir: &Path, name: &str, bytes: &[u8]) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, bytes).unwrap();
+    p
+}
+
+/// Runs `modes` on the text, expects exit code 2 and every `needles` in stderr.
+fn rejects(text: &str, needles: &[&str]) {
+    let dir = tempfile::tempdir().unwrap();
+    let path = write(dir.path(), "scene.toml", text.as_bytes());
+    rejects_path(&path, needles);
+}
+
+fn rejects_path(path: &Path, needles: &[&str]) {
+    let out = halfcar(&["modes", path.to_str().unwrap()]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "stderr: {stderr}");
+    assert!(out.stdout.is_empty(), "nothing on stdout for a bad scene");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert_eq!(stderr.trim().lines().count(), 1, "one message: {stderr}");
+    assert!(
+        stderr.contains(path.file_name().unwrap().to_str().unwrap()),
+        "names the file: {stderr}"
+    );
+    for n in needles {
+        assert!(stderr.contains(n), "expected {n:?} in: {stderr}");
+    }
+}
+
+fn edit(from: &str, to: &str) -> String {
+    assert!(GOOD.contains(from), "test setup: {from:?} not in the scene");
+    GOOD.replacen(from, to, 1)
+}
+
+#[test]
+fn the_good_scene_loads() {
+    let out = halfcar(&["modes", "scenes/baja-log.toml"]);
+    assert_eq!(out.status.code(), Some(0));
+}
+
+#[test]
+fn missing_file() {
+    rejects_path(Path::new("no-such-scene.toml"), &["cannot read"]);
+}
+
+#[test]
+fn directory() {
+    let dir = tempfile::tempdir().unwrap();
+    let sub = dir.path().join("adir.toml");
+    std::fs::create_dir(&sub).unwrap();
+    rejects_path(&sub, &["is a directory"]);
+}
+
+#[test]
+fn empty_and_binary_files() {
+    rejects("", &["empty"]);
+    rejects("  \n# only a comment\n", &["empty"]);
+    let dir = tempfile::tempdir().unwrap();
+    let p = write(dir.path(), "bin.toml", &[0x89, b'P', b'N', b'G', 0, 1, 2, 0xff]);
+    rejects_path(&p, &["not a text file"]);
+}
+
+#[test]
+fn toml_syntax_has_line_and_column() {
+    rejects(&edit("mass_kg = 103.5", "mass_kg = = 103.5"), &["line 8", "column"]);
+}
+
+#[test]
+fn wrong_type() {
+    rejects(&edit("mass_kg = 103.5", "mass_kg = \"heavy\""), &["line 8", "invalid type"]);
+}
+
+#[test]
+fn unknown_key_suggests_the_nearest() {
+    rejects(
+        &edit("mass_kg = 103.5", "mas_kg = 103.5"),
+        &["unknown field `mas_kg`", "did you mean `mass_kg`"],
+    );
+    rejects(
+        &edit("speed_kmh = 20.0", "speed_kph = 20.0"),
+        &["speed_kph", "did you mean `speed_kmh`"],
+    );
+}
+
+#[test]
+fn missing_key() {
+    rejects(&edit("pitch_inertia_kg_m2 = 64.35\n", ""), &["missing field `pitch_inertia_kg_m2`"]);
+    rejects(&GOOD.replacen("name = ", "# name = ", 1), &["missing field `name`"]);
+}
+
+#[test]
+fn nan_and_infinity() {
+    rejects(&edit("mass_kg = 103.5", "mass_kg = nan"), &["`vehicle.mass_kg`", "NaN", "finite"]);
+    rejects(
+        &edit("stiffness_n_per_m = 9859.46", "stiffness_n_per_m = inf"),
+        &["`vehicle.front.stiffness_n_per_m`", "finite"],
+    );
+}
+
+#[test]
+fn out_of_range_names_key_value_and_range() {
+    rejects(&edit("mass_kg = 103.5", "mass_kg = -5.0"), &["`vehicle.mass_kg` = -5", "allowed: > 0"]);
+    rejects(
+        &edit("speed_kmh = 20.0", "speed_kmh = -1.0"),
+        &["`run.speed_kmh` = -1", "allowed: >= 0"],
+    );
+    rejects(
+        &edit("diameter_m = 0.4", "diameter_m = 0.0"),
+        &["`obstacle.0.diameter_m` = 0", "> 0"],
+    );
+    rejects(
+        &edit("[run]", "[engine]\nsolver_iterations = 0\n\n[run]"),
+        &["`engine.solver_iterations` = 0", "1 to 64"],
+    );
+    rejects(
+        &edit("[run]", "[engine]\ndrive = \"rocket\"\n\n[run]"),
+        &["`engine.drive` = \"rocket\"", "\"rig\", \"torque\""],
+    );
+}
+
+#[test]
+fn damping_both_or_neither() {
+    let both = GOOD.replacen(
+        "damping_ratio = 0.4           # = 571.44 N·s/m",
+        "damping_ratio = 0.4\ndamping_ns_per_m = 571.44",
+        1,
+    );
+    rejects(&both, &["[vehicle.front]", "exactly one", "both"]);
+    let neither = GOOD.replacen("damping_ratio = 0.4           # = 780.70 N·s/m", "", 1);
+    rejects(&neither, &["[vehicle.rear]", "neither"]);
+}
+
+#[test]
+fn obstacle_kind_and_keys() {
+    rejects(
+        &edit("kind = \"log\"", "kind = \"logg\""),
+        &["`obstacle.0.kind` = \"logg\"", "did you mean \"log\"", "pothole"],
+    );
+    rejects(
+        &edit("diameter_m = 0.4", "height_m = 0.4"),
+        &["`obstacle.0.height_m` does not apply to a log", "at_m, diameter_m"],
+    );
+    rejects(&edit("diameter_m = 0.4\n", ""), &["obstacle.0", "missing `diameter_m`"]);
+}
+
+#[test]
+fn step_count_over_the_limit() {
+    rejects(&edit("timestep_s = 0.001", "timestep_s = 1e-9"), &["3000000000 steps", "limit"]);
+}
