@@ -1,12 +1,30 @@
-//! `halfcar linear` and `halfcar frf` (to be built: issue 3).
+//! `halfcar linear SCENE [--csv FILE] [--json]` and
+//! `halfcar frf SCENE [--csv FILE] [--json] [--min-hz F] [--max-hz F] [--points N]`.
 
+use super::UsageError;
+use anyhow::{Context, Result};
+use halfcar::linear::frf;
+use halfcar::linear::response::{
+    peak_signed, rear_input_onset_s, road_inputs, settle_time_s, simulate,
+};
+use halfcar::Scene;
+use serde_json::json;
 use std::path::PathBuf;
+use std::time::Instant;
 
 /// Arguments of `halfcar linear`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
     /// Scene file (TOML).
     pub scene: PathBuf,
+    /// Write the time series to this CSV file (columns named with units: t_s, heave_m, …).
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+    /// Print a JSON summary: peak_heave_m and peak_pitch_rad (signed values of largest
+    /// magnitude), settle_time_s (from the rear input's onset; null if not settled),
+    /// steps, solve_us (wall time of the solve alone), then more.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// Arguments of `halfcar frf`.
@@ -14,12 +32,158 @@ pub struct Args {
 pub struct FrfArgs {
     /// Scene file (TOML).
     pub scene: PathBuf,
+    /// Write the frequency response to this CSV file (magnitudes and phases, units in names).
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+    /// Print a JSON summary instead of a table.
+    #[arg(long)]
+    pub json: bool,
+    /// Lowest frequency, Hz (> 0).
+    #[arg(long, default_value_t = frf::DEFAULT_MIN_HZ)]
+    pub min_hz: f64,
+    /// Highest frequency, Hz (> min).
+    #[arg(long, default_value_t = frf::DEFAULT_MAX_HZ)]
+    pub max_hz: f64,
+    /// Number of log-spaced frequencies (>= 2).
+    #[arg(long, default_value_t = frf::DEFAULT_POINTS)]
+    pub points: usize,
 }
 
-pub fn run(_args: Args) -> anyhow::Result<()> {
-    anyhow::bail!("`halfcar linear` is not built yet (issue 3)")
+fn round_us(d: std::time::Duration) -> f64 {
+    (d.as_secs_f64() * 1e7).round() / 10.0
 }
 
-pub fn run_frf(_args: FrfArgs) -> anyhow::Result<()> {
-    anyhow::bail!("`halfcar frf` is not built yet (issue 3)")
+pub fn run(args: Args) -> Result<()> {
+    let scene = Scene::load(&args.scene)?;
+    let t_inputs = Instant::now();
+    let inputs = road_inputs(&scene);
+    let inputs_us = round_us(t_inputs.elapsed());
+    let t_solve = Instant::now();
+    let r = simulate(
+        &scene.vehicle,
+        &inputs,
+        &scene.initial,
+        scene.run.timestep_s,
+    )
+    .context("linear time response")?;
+    let solve_us = round_us(t_solve.elapsed());
+    let onset = rear_input_onset_s(&scene);
+    let settle = settle_time_s(&r.t_s, &r.heave_m, &r.pitch_rad, onset);
+    if let Some(path) = &args.csv {
+        r.to_table().save_csv(path)?;
+    }
+    let steps = r.len() - 1;
+    if args.json {
+        super::print_json(&json!({
+            "peak_heave_m": r.peak_heave_m(),
+            "peak_pitch_rad": r.peak_pitch_rad(),
+            "settle_time_s": settle,
+            "steps": steps,
+            "solve_us": solve_us,
+            "inputs_us": inputs_us,
+            "rear_input_onset_s": onset,
+            "timestep_s": scene.run.timestep_s,
+            "peak_seat_acceleration_m_s2": peak_signed(&r.seat_acceleration_m_s2),
+            "peak_front_deflection_m": peak_signed(&r.front_deflection_m),
+            "peak_rear_deflection_m": peak_signed(&r.rear_deflection_m),
+            "peak_front_force_n": peak_signed(&r.front_force_n),
+            "peak_rear_force_n": peak_signed(&r.rear_force_n),
+            "csv": args.csv.as_ref().map(|p| p.display().to_string()),
+            "scene": scene.name,
+        }));
+        return Ok(());
+    }
+    println!("{}\n", scene.name);
+    println!("steps                {steps} at {} s", scene.run.timestep_s);
+    println!("peak heave           {:+.6} m", r.peak_heave_m());
+    println!("peak pitch           {:+.6} rad", r.peak_pitch_rad());
+    println!(
+        "peak seat accel.     {:+.3} m/s²",
+        peak_signed(&r.seat_acceleration_m_s2)
+    );
+    match settle {
+        Some(s) => {
+            println!("settle time (2 %)    {s:.4} s after the rear input begins at {onset:.4} s")
+        }
+        None => println!("settle time (2 %)    not settled within the run"),
+    }
+    println!("solve                {solve_us} µs (road inputs {inputs_us} µs)");
+    if let Some(path) = &args.csv {
+        println!("wrote {}", path.display());
+    }
+    Ok(())
+}
+
+pub fn run_frf(args: FrfArgs) -> Result<()> {
+    let scene = Scene::load(&args.scene)?;
+    let t_solve = Instant::now();
+    let resp = frf::frf_scene(&scene, args.min_hz, args.max_hz, args.points)
+        .map_err(|e| UsageError(e.to_string()))?;
+    let solve_us = round_us(t_solve.elapsed());
+    if let Some(path) = &args.csv {
+        resp.to_table().save_csv(path)?;
+    }
+    let f = resp.frequencies_hz();
+    let peak = |g: &[f64]| {
+        let (i, v) = g
+            .iter()
+            .copied()
+            .enumerate()
+            .fold(
+                (0, f64::NEG_INFINITY),
+                |b, (i, v)| if v > b.1 { (i, v) } else { b },
+            );
+        (f[i], v)
+    };
+    let heave = resp.heave_gain();
+    let pitch = resp.pitch_gain_rad_per_m();
+    let seat = resp.seat_acceleration_gain_m_s2_per_m();
+    let (fh, gh) = peak(&heave);
+    let (fp, gp) = peak(&pitch);
+    let (fs, gs) = peak(&seat);
+    let heave_notches = frf::notches_hz(&f, &heave);
+    let pitch_notches = frf::notches_hz(&f, &pitch);
+    if args.json {
+        super::print_json(&json!({
+            "points": f.len(),
+            "min_hz": args.min_hz,
+            "max_hz": args.max_hz,
+            "delay_s": resp.delay_s,
+            "peak_heave_gain_m_per_m": gh,
+            "peak_heave_hz": fh,
+            "peak_pitch_gain_rad_per_m": gp,
+            "peak_pitch_hz": fp,
+            "peak_seat_acceleration_gain_m_s2_per_m": gs,
+            "peak_seat_acceleration_hz": fs,
+            "heave_notches_hz": heave_notches,
+            "pitch_notches_hz": pitch_notches,
+            "solve_us": solve_us,
+            "csv": args.csv.as_ref().map(|p| p.display().to_string()),
+            "scene": scene.name,
+        }));
+        return Ok(());
+    }
+    println!("{}\n", scene.name);
+    println!(
+        "{} points, {}–{} Hz, wheelbase delay {:.4} s",
+        f.len(),
+        args.min_hz,
+        args.max_hz,
+        resp.delay_s
+    );
+    println!("peak heave gain      {gh:.4} m/m at {fh:.3} Hz");
+    println!("peak pitch gain      {gp:.4} rad/m at {fp:.3} Hz");
+    println!("peak seat accel gain {gs:.2} (m/s²)/m at {fs:.3} Hz");
+    let list = |v: &[f64]| {
+        v.iter()
+            .map(|x| format!("{x:.3}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    println!("heave notches (Hz)   {}", list(&heave_notches));
+    println!("pitch notches (Hz)   {}", list(&pitch_notches));
+    if let Some(path) = &args.csv {
+        println!("wrote {}", path.display());
+    }
+    Ok(())
 }

@@ -1,1 +1,548 @@
-//! Exact time response of the linear model (to be built: issue 3).
+//! Exact time response of the linear model to wheel-centre inputs, and the metrics read off
+//! it (peaks, settling time, when the rear input begins).
+//!
+//! ## Method
+//!
+//! The equations of motion M q̈ + C q̇ + K q = B_k u + B_c u̇ ([`Matrices`]) have the input rate
+//! u̇ on the right. Sampling u̇ like an ordinary input is what makes `scipy.signal.lsim` err by
+//! ~4 % in peak heave on the paper's 36 ms pulse at 1 ms: u̇ of a pulse jumps, and a held or
+//! interpolated u̇ does not integrate back to u. Here the rate term is taken out of the input
+//! by the state change
+//!
+//! ```text
+//! z = (q, p),  p = q̇ − M⁻¹B_c u   ⇒   ż = A z + B u,
+//! A = [0 I; −M⁻¹K −M⁻¹C],   B = [M⁻¹B_c; M⁻¹(B_k − C M⁻¹B_c)],
+//! ```
+//!
+//! so only the heights u drive the state. u is held first-order (linear between samples) and
+//! the step is exact for that input: with E = exp([A·h B·h 0; 0 0 I; 0 0 0]) = [Φ Γ₁ Γ₂; …],
+//! z_{k+1} = Φ z_k + (Γ₁ − Γ₂) u_k + Γ₂ u_{k+1}. There is no ODE integrator: the only error
+//! is the input's deviation from its linear interpolant, O(h²·ü) (about 1e-3 relative for the
+//! paper's pulse at 1 ms), and it vanishes for piecewise-linear inputs. Free vibration is exact
+//! to rounding.
+//!
+//! The rates in [`WheelInputs`] enter only the outputs at the sample instants (q̇ = p + M⁻¹B_c u,
+//! accelerations, damper forces), never the state.
+
+use super::model::Matrices;
+use crate::output::Table;
+use crate::road::envelope::Envelope;
+use crate::road::Shape;
+use crate::scene::{InitialState, Obstacle, Scene};
+use crate::vehicle::{AxleId, Vehicle};
+use nalgebra::{Matrix2, Matrix4, Matrix4x2, SMatrix, Vector2, Vector4};
+
+/// Road inputs at the wheel centres, sampled at t_k = k·dt, k = 0..=steps.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct WheelInputs {
+    /// Sample times, s.
+    pub t_s: Vec<f64>,
+    /// Front wheel-centre rise above its flat-ground height, m.
+    pub front_m: Vec<f64>,
+    /// Rear wheel-centre rise, m.
+    pub rear_m: Vec<f64>,
+    /// d/dt of `front_m`, m/s.
+    pub front_rate_m_s: Vec<f64>,
+    /// d/dt of `rear_m`, m/s.
+    pub rear_rate_m_s: Vec<f64>,
+}
+
+impl WheelInputs {
+    /// Number of samples (steps + 1).
+    pub fn len(&self) -> usize {
+        self.t_s.len()
+    }
+
+    /// True when there are no samples.
+    pub fn is_empty(&self) -> bool {
+        self.t_s.is_empty()
+    }
+
+    /// Inputs from sampled heights alone (for example measured wheel paths), with
+    /// t_k = k·`timestep_s`. The rates are those of the first-order hold the solver applies:
+    /// the mean of the slopes of the two neighbouring intervals (one-sided at the ends).
+    pub fn from_heights(timestep_s: f64, front_m: Vec<f64>, rear_m: Vec<f64>) -> WheelInputs {
+        let n = front_m.len().min(rear_m.len());
+        let rate = |y: &[f64]| -> Vec<f64> {
+            (0..n)
+                .map(|k| match (k, n) {
+                    (_, 1) => 0.0,
+                    (0, _) => (y[1] - y[0]) / timestep_s,
+                    (k, n) if k == n - 1 => (y[k] - y[k - 1]) / timestep_s,
+                    (k, _) => (y[k + 1] - y[k - 1]) / (2.0 * timestep_s),
+                })
+                .collect()
+        };
+        WheelInputs {
+            t_s: (0..n).map(|k| k as f64 * timestep_s).collect(),
+            front_rate_m_s: rate(&front_m[..n]),
+            rear_rate_m_s: rate(&rear_m[..n]),
+            front_m: front_m[..n].to_vec(),
+            rear_m: rear_m[..n].to_vec(),
+        }
+    }
+}
+
+/// An error of [`simulate`].
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ResponseError {
+    /// The timestep is not positive and finite.
+    #[error("timestep {0} s: it must be a positive finite number")]
+    BadTimestep(f64),
+    /// The input columns differ in length or are empty.
+    #[error("wheel inputs need equally long, non-empty columns (t_s {t}, front_m {front}, rear_m {rear}, front_rate_m_s {front_rate}, rear_rate_m_s {rear_rate})")]
+    InputLength {
+        /// Length of `t_s`.
+        t: usize,
+        /// Length of `front_m`.
+        front: usize,
+        /// Length of `rear_m`.
+        rear: usize,
+        /// Length of `front_rate_m_s`.
+        front_rate: usize,
+        /// Length of `rear_rate_m_s`.
+        rear_rate: usize,
+    },
+    /// An input sample is NaN or infinite.
+    #[error("wheel input sample {index} is not finite")]
+    NotFinite {
+        /// Sample index.
+        index: usize,
+    },
+}
+
+/// The time response: one value per input sample in every column.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct LinearResponse {
+    /// Sample times, s.
+    pub t_s: Vec<f64>,
+    /// Heave y of the CG from static equilibrium, m, positive up.
+    pub heave_m: Vec<f64>,
+    /// Pitch θ from static equilibrium, rad, positive nose up.
+    pub pitch_rad: Vec<f64>,
+    /// ẏ, m/s.
+    pub heave_velocity_m_s: Vec<f64>,
+    /// θ̇, rad/s.
+    pub pitch_velocity_rad_s: Vec<f64>,
+    /// ÿ, m/s².
+    pub heave_acceleration_m_s2: Vec<f64>,
+    /// θ̈, rad/s².
+    pub pitch_acceleration_rad_s2: Vec<f64>,
+    /// Front wheel-centre input, m (copied from the inputs).
+    pub front_input_m: Vec<f64>,
+    /// Rear wheel-centre input, m.
+    pub rear_input_m: Vec<f64>,
+    /// Front suspension deflection u_f − (y + l_f θ), m, positive in compression.
+    pub front_deflection_m: Vec<f64>,
+    /// Rear suspension deflection u_r − (y − l_r θ), m, positive in compression.
+    pub rear_deflection_m: Vec<f64>,
+    /// Front suspension force on the body k_f·δ_f + c_f·δ̇_f, N, positive up (dynamic part,
+    /// the static load excluded).
+    pub front_force_n: Vec<f64>,
+    /// Rear suspension force on the body, N, positive up (dynamic part).
+    pub rear_force_n: Vec<f64>,
+    /// Vertical acceleration of the body point at `seat_x_m`, ÿ + x·θ̈, m/s².
+    pub seat_acceleration_m_s2: Vec<f64>,
+}
+
+impl LinearResponse {
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        self.t_s.len()
+    }
+
+    /// True when there are no samples.
+    pub fn is_empty(&self) -> bool {
+        self.t_s.is_empty()
+    }
+
+    /// The heave of largest magnitude, signed, m.
+    pub fn peak_heave_m(&self) -> f64 {
+        peak_signed(&self.heave_m)
+    }
+
+    /// The pitch of largest magnitude, signed, rad.
+    pub fn peak_pitch_rad(&self) -> f64 {
+        peak_signed(&self.pitch_rad)
+    }
+
+    /// Every column, named with its unit, in a fixed order (the CSV of `halfcar linear`).
+    pub fn to_table(&self) -> Table {
+        let mut t = Table::default();
+        for (name, col) in [
+            ("t_s", &self.t_s),
+            ("heave_m", &self.heave_m),
+            ("pitch_rad", &self.pitch_rad),
+            ("heave_velocity_m_s", &self.heave_velocity_m_s),
+            ("pitch_velocity_rad_s", &self.pitch_velocity_rad_s),
+            ("heave_acceleration_m_s2", &self.heave_acceleration_m_s2),
+            ("pitch_acceleration_rad_s2", &self.pitch_acceleration_rad_s2),
+            ("front_input_m", &self.front_input_m),
+            ("rear_input_m", &self.rear_input_m),
+            ("front_deflection_m", &self.front_deflection_m),
+            ("rear_deflection_m", &self.rear_deflection_m),
+            ("front_force_n", &self.front_force_n),
+            ("rear_force_n", &self.rear_force_n),
+            ("seat_acceleration_m_s2", &self.seat_acceleration_m_s2),
+        ] {
+            t.push(name, col.clone());
+        }
+        t
+    }
+}
+
+/// The exact one-step map of the half car for a first-order-hold input, in the transformed
+/// state z = (q, q̇ − M⁻¹B_c u): z_{k+1} = Φ z_k + G₀ u_k + G₁ u_{k+1}.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Discretization {
+    /// Timestep h, s.
+    pub timestep_s: f64,
+    /// State transition Φ = exp(A h).
+    pub phi: Matrix4<f64>,
+    /// Weight of the step's first input sample, Γ₁ − Γ₂.
+    pub g0: Matrix4x2<f64>,
+    /// Weight of the step's last input sample, Γ₂.
+    pub g1: Matrix4x2<f64>,
+    /// M⁻¹B_c: q̇ = p + this·u.
+    pub rate_feedthrough: Matrix2<f64>,
+}
+
+impl Discretization {
+    /// The exact discretization of `vehicle` at `timestep_s` (> 0), from the exponential of
+    /// the 8×8 augmented matrix [A·h B·h 0; 0 0 I; 0 0 0].
+    pub fn new(vehicle: &Vehicle, timestep_s: f64) -> Discretization {
+        let m = Matrices::new(vehicle);
+        let minv = m.mass_inverse();
+        let a = m.state_matrix();
+        let rate_feedthrough = minv * m.input_damping;
+        let lower = minv * (m.input_stiffness - m.damping * rate_feedthrough);
+        let mut b = Matrix4x2::zeros();
+        b.fixed_view_mut::<2, 2>(0, 0).copy_from(&rate_feedthrough);
+        b.fixed_view_mut::<2, 2>(2, 0).copy_from(&lower);
+        let h = timestep_s;
+        let mut aug = SMatrix::<f64, 8, 8>::zeros();
+        aug.fixed_view_mut::<4, 4>(0, 0).copy_from(&(a * h));
+        aug.fixed_view_mut::<4, 2>(0, 4).copy_from(&(b * h));
+        aug[(4, 6)] = 1.0;
+        aug[(5, 7)] = 1.0;
+        let e = aug.exp();
+        let phi: Matrix4<f64> = e.fixed_view::<4, 4>(0, 0).into();
+        let gamma1: Matrix4x2<f64> = e.fixed_view::<4, 2>(0, 4).into();
+        let gamma2: Matrix4x2<f64> = e.fixed_view::<4, 2>(0, 6).into();
+        Discretization {
+            timestep_s,
+            phi,
+            g0: gamma1 - gamma2,
+            g1: gamma2,
+            rate_feedthrough,
+        }
+    }
+}
+
+fn check_inputs(inputs: &WheelInputs) -> Result<usize, ResponseError> {
+    let n = inputs.t_s.len();
+    let lens = [
+        inputs.front_m.len(),
+        inputs.rear_m.len(),
+        inputs.front_rate_m_s.len(),
+        inputs.rear_rate_m_s.len(),
+    ];
+    if n == 0 || lens.iter().any(|&l| l != n) {
+        return Err(ResponseError::InputLength {
+            t: n,
+            front: lens[0],
+            rear: lens[1],
+            front_rate: lens[2],
+            rear_rate: lens[3],
+        });
+    }
+    for k in 0..n {
+        let row = [
+            inputs.t_s[k],
+            inputs.front_m[k],
+            inputs.rear_m[k],
+            inputs.front_rate_m_s[k],
+            inputs.rear_rate_m_s[k],
+        ];
+        if row.iter().any(|v| !v.is_finite()) {
+            return Err(ResponseError::NotFinite { index: k });
+        }
+    }
+    Ok(n)
+}
+
+/// The time response of `vehicle` to sampled wheel-centre `inputs` (sample k at
+/// t_k = k·`timestep_s`), starting from `initial` (the body's displacement and velocity at
+/// t = 0, with the wheels already at their first input sample).
+///
+/// The heights are held first-order between samples and the step is exact for them (see
+/// the module docs); the rates are used only for the velocity, acceleration and force
+/// outputs at the samples.
+pub fn simulate(
+    vehicle: &Vehicle,
+    inputs: &WheelInputs,
+    initial: &InitialState,
+    timestep_s: f64,
+) -> Result<LinearResponse, ResponseError> {
+    if !(timestep_s.is_finite() && timestep_s > 0.0) {
+        return Err(ResponseError::BadTimestep(timestep_s));
+    }
+    let n = check_inputs(inputs)?;
+    let d = Discretization::new(vehicle, timestep_s);
+    let (uf, ur) = (&inputs.front_m, &inputs.rear_m);
+
+    // Pass 1: the state recurrence (the only sequential part).
+    let mut z_all: Vec<Vector4<f64>> = Vec::with_capacity(n);
+    let u0 = Vector2::new(uf[0], ur[0]);
+    let q0 = Vector2::new(initial.heave_m, initial.pitch_rad);
+    let p0 = Vector2::new(initial.heave_velocity_m_s, initial.pitch_velocity_rad_s)
+        - d.rate_feedthrough * u0;
+    let mut z = Vector4::new(q0[0], q0[1], p0[0], p0[1]);
+    z_all.push(z);
+    let mut u = u0;
+    for k in 1..n {
+        let next = Vector2::new(uf[k], ur[k]);
+        z = d.phi * z + d.g0 * u + d.g1 * next;
+        u = next;
+        z_all.push(z);
+    }
+
+    // Pass 2: outputs, independent per sample.
+    let m = Matrices::new(vehicle);
+    let minv = m.mass_inverse();
+    let lf = vehicle.axle_x_m(AxleId::Front);
+    let lr = vehicle.axle_x_m(AxleId::Rear);
+    let (kf, cf) = (
+        vehicle.front.stiffness_n_per_m,
+        vehicle.front.damping_ns_per_m,
+    );
+    let (kr, cr) = (
+        vehicle.rear.stiffness_n_per_m,
+        vehicle.rear.damping_ns_per_m,
+    );
+    let seat = vehicle.seat_x_m;
+    let (m_inv, j_inv) = (minv[(0, 0)], minv[(1, 1)]);
+    let f = d.rate_feedthrough;
+    let mut out = LinearResponse {
+        t_s: inputs.t_s.clone(),
+        front_input_m: uf.clone(),
+        rear_input_m: ur.clone(),
+        ..Default::default()
+    };
+    let cols = [
+        &mut out.heave_m,
+        &mut out.pitch_rad,
+        &mut out.heave_velocity_m_s,
+        &mut out.pitch_velocity_rad_s,
+        &mut out.heave_acceleration_m_s2,
+        &mut out.pitch_acceleration_rad_s2,
+        &mut out.front_deflection_m,
+        &mut out.rear_deflection_m,
+        &mut out.front_force_n,
+        &mut out.rear_force_n,
+        &mut out.seat_acceleration_m_s2,
+    ];
+    for c in cols {
+        c.reserve_exact(n);
+    }
+    for (k, z) in z_all.iter().enumerate() {
+        let (y, th) = (z[0], z[1]);
+        let (uf_k, ur_k) = (uf[k], ur[k]);
+        let (vf_k, vr_k) = (inputs.front_rate_m_s[k], inputs.rear_rate_m_s[k]);
+        let yd = z[2] + f[(0, 0)] * uf_k + f[(0, 1)] * ur_k;
+        let thd = z[3] + f[(1, 0)] * uf_k + f[(1, 1)] * ur_k;
+        let df = uf_k - (y + lf * th);
+        let dr = ur_k - (y + lr * th);
+        let dfd = vf_k - (yd + lf * thd);
+        let drd = vr_k - (yd + lr * thd);
+        let ff = kf * df + cf * dfd;
+        let fr = kr * dr + cr * drd;
+        let ydd = m_inv * (ff + fr);
+        let thdd = j_inv * (lf * ff + lr * fr);
+        out.heave_m.push(y);
+        out.pitch_rad.push(th);
+        out.heave_velocity_m_s.push(yd);
+        out.pitch_velocity_rad_s.push(thd);
+        out.heave_acceleration_m_s2.push(ydd);
+        out.pitch_acceleration_rad_s2.push(thdd);
+        out.front_deflection_m.push(df);
+        out.rear_deflection_m.push(dr);
+        out.front_force_n.push(ff);
+        out.rear_force_n.push(fr);
+        out.seat_acceleration_m_s2.push(ydd + seat * thdd);
+    }
+    Ok(out)
+}
+
+/// The geometric shapes of a scene's road: every obstacle but pulses (which are prescribed
+/// at the wheel centres, not rolled over).
+pub fn geometric_shapes(scene: &Scene) -> Vec<Shape> {
+    let v = scene.run.speed_m_s();
+    scene
+        .obstacles
+        .iter()
+        .filter(|o| !matches!(o, Obstacle::Pulse { .. }))
+        .filter_map(|o| Shape::from_obstacle(o, v))
+        .collect()
+}
+
+/// The paper's pulse at time `t_s`: A·sin(ω(t − start)) for 0 ≤ t − start ≤ π/ω, else 0;
+/// returns (height m, rate m/s).
+pub fn pulse_at(amplitude_m: f64, omega_rad_s: f64, start_s: f64, t_s: f64) -> (f64, f64) {
+    let tau = t_s - start_s;
+    if (0.0..=std::f64::consts::PI / omega_rad_s).contains(&tau) {
+        let (s, c) = (omega_rad_s * tau).sin_cos();
+        (amplitude_m * s, amplitude_m * omega_rad_s * c)
+    } else {
+        (0.0, 0.0)
+    }
+}
+
+/// The wheel-centre inputs of a scene at its timestep, t_k = k·dt for k = 0..=steps.
+///
+/// - Pulses are prescribed at the wheel centres, the rear `rear_lag_s` after the front.
+/// - Geometric obstacles give the envelope of a rigid wheel of each axle's radius
+///   ([`Envelope`]); the front centre is at s = V·t, the rear at s = V·t − wheelbase. The
+///   rate is V times the envelope's slope.
+/// - Several obstacles: the geometric road is one surface (see [`crate::road::Road`]), and
+///   pulses add to its envelope.
+pub fn road_inputs(scene: &Scene) -> WheelInputs {
+    let n = scene.run.steps() + 1;
+    let dt = scene.run.timestep_s;
+    let v = scene.run.speed_m_s();
+    let wheelbase = scene.vehicle.wheelbase_m();
+    let t_s: Vec<f64> = (0..n).map(|k| k as f64 * dt).collect();
+    let mut inputs = WheelInputs {
+        front_m: vec![0.0; n],
+        rear_m: vec![0.0; n],
+        front_rate_m_s: vec![0.0; n],
+        rear_rate_m_s: vec![0.0; n],
+        t_s,
+    };
+    let shapes = geometric_shapes(scene);
+    if !shapes.is_empty() {
+        for (axle, offset) in [(AxleId::Front, 0.0), (AxleId::Rear, -wheelbase)] {
+            let env = Envelope::new(&shapes, scene.vehicle.axle(axle).wheel_radius_m)
+                .expect("a validated scene has positive finite wheel radii");
+            let (h, r) = match axle {
+                AxleId::Front => (&mut inputs.front_m, &mut inputs.front_rate_m_s),
+                AxleId::Rear => (&mut inputs.rear_m, &mut inputs.rear_rate_m_s),
+            };
+            for k in 0..n {
+                let s = env.support(v * inputs.t_s[k] + offset);
+                h[k] = s.rise_m;
+                r[k] = v * s.slope;
+            }
+        }
+    }
+    for o in &scene.obstacles {
+        if let Obstacle::Pulse {
+            amplitude_m,
+            omega_rad_s,
+            start_s,
+            rear_lag_s,
+        } = *o
+        {
+            for k in 0..n {
+                let t = inputs.t_s[k];
+                let (hf, rf) = pulse_at(amplitude_m, omega_rad_s, start_s, t);
+                let (hr, rr) = pulse_at(amplitude_m, omega_rad_s, start_s + rear_lag_s, t);
+                inputs.front_m[k] += hf;
+                inputs.front_rate_m_s[k] += rf;
+                inputs.rear_m[k] += hr;
+                inputs.rear_rate_m_s[k] += rr;
+            }
+        }
+    }
+    inputs
+}
+
+/// The time response of a scene: its road inputs ([`road_inputs`]) from its initial state.
+pub fn respond(scene: &Scene) -> LinearResponse {
+    let inputs = road_inputs(scene);
+    simulate(
+        &scene.vehicle,
+        &inputs,
+        &scene.initial,
+        scene.run.timestep_s,
+    )
+    .expect("a validated scene gives a positive timestep and consistent finite inputs")
+}
+
+/// The value of largest magnitude, signed (0 for an empty slice).
+pub fn peak_signed(values: &[f64]) -> f64 {
+    values
+        .iter()
+        .copied()
+        .fold(0.0, |best, v| if v.abs() > best.abs() { v } else { best })
+}
+
+/// The time at which `values` last leave the band |v| ≤ `band`·max|v|, interpolated
+/// linearly between the samples either side, s. `Some(t[0])` if they never leave it, `None`
+/// if they are still outside it at the last sample.
+pub fn band_exit_s(t_s: &[f64], values: &[f64], band: f64) -> Option<f64> {
+    let n = t_s.len().min(values.len());
+    let limit = band * peak_signed(&values[..n]).abs();
+    let last_out = (0..n).rev().find(|&k| values[k].abs() > limit);
+    match last_out {
+        None => t_s.first().copied(),
+        Some(k) if k + 1 >= n => None,
+        Some(k) => {
+            let a = values[k].abs() - limit;
+            let b = values[k + 1].abs() - limit;
+            Some(t_s[k] + (t_s[k + 1] - t_s[k]) * a / (a - b))
+        }
+    }
+}
+
+/// Settling time, s: the time from `from_s` until heave and pitch both stay within 2 % of
+/// their peak magnitudes (peaks over the whole series); the last exit from each band is
+/// interpolated between samples. 0 if both are already settled at `from_s`; `None` if either
+/// is still outside its band at the end of the series.
+pub fn settle_time_s(t_s: &[f64], heave_m: &[f64], pitch_rad: &[f64], from_s: f64) -> Option<f64> {
+    const BAND: f64 = 0.02;
+    let heave = band_exit_s(t_s, heave_m, BAND)?;
+    let pitch = band_exit_s(t_s, pitch_rad, BAND)?;
+    Some((heave.max(pitch) - from_s).max(0.0))
+}
+
+/// When a sampled input first departs from rest: the time of the last sample with
+/// |y| ≤ `tolerance_m` before the first one above it, s. `None` if it never departs.
+pub fn input_onset_s(t_s: &[f64], y_m: &[f64], tolerance_m: f64) -> Option<f64> {
+    let first = y_m.iter().position(|v| v.abs() > tolerance_m)?;
+    Some(t_s[first.saturating_sub(1)])
+}
+
+/// When the rear wheel's input begins in a scene, s: for a pulse its start plus
+/// `rear_lag_s`; for geometric obstacles the first time the rear wheel's envelope departs
+/// from 0 (to ~1e-12 m of track); the earliest of these. 0 when the rear wheel meets nothing
+/// during the run (free vibration).
+pub fn rear_input_onset_s(scene: &Scene) -> f64 {
+    let mut onset = f64::INFINITY;
+    for o in &scene.obstacles {
+        if let Obstacle::Pulse {
+            start_s,
+            rear_lag_s,
+            ..
+        } = *o
+        {
+            onset = onset.min(start_s + rear_lag_s);
+        }
+    }
+    let shapes = geometric_shapes(scene);
+    let v = scene.run.speed_m_s();
+    if !shapes.is_empty() && v > 0.0 {
+        let env = Envelope::new(&shapes, scene.vehicle.rear.wheel_radius_m)
+            .expect("a validated scene has positive finite wheel radii");
+        let s0 = -scene.vehicle.wheelbase_m();
+        let s1 = s0 + v * scene.run.duration_s;
+        if let Some(s) = env.first_departure_s_m(s0, s1) {
+            onset = onset.min((s - s0) / v);
+        }
+    }
+    if onset.is_finite() && onset <= scene.run.duration_s {
+        onset
+    } else {
+        0.0
+    }
+}

@@ -7,6 +7,8 @@
 //! wheel centres; as a road it becomes the half-sine bump whose crossing at the scene speed
 //! gives the same front input ([`Shape::from_obstacle`]).
 
+pub mod envelope;
+
 use crate::scene::{Obstacle, Scene};
 
 /// One obstacle as geometry along the track.
