@@ -61,6 +61,8 @@ fn exit_code(e: &anyhow::Error) -> i32 {
         || e.downcast_ref::<UsageError>().is_some()
     {
         2
+    } else if e.downcast_ref::<halfcar::engine::EngineError>().is_some() {
+        3
     } else {
         1
     }

@@ -1,5 +1,9 @@
-//! `halfcar run` (to be built: issue 4).
+//! `halfcar run SCENE [--csv FILE] [--json]`: the scene in the Rapier engine.
 
+use super::print_json;
+use halfcar::engine::{self, EngineRun};
+use halfcar::Scene;
+use serde_json::{json, Value};
 use std::path::PathBuf;
 
 /// Arguments of `halfcar run`.
@@ -7,8 +11,76 @@ use std::path::PathBuf;
 pub struct Args {
     /// Scene file (TOML).
     pub scene: PathBuf,
+    /// Write every sample as CSV (units in the column names), atomically.
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+    /// Print the summary as JSON on stdout instead of text.
+    #[arg(long)]
+    pub json: bool,
 }
 
-pub fn run(_args: Args) -> anyhow::Result<()> {
-    anyhow::bail!("`halfcar run` is not built yet (issue 4)")
+/// The `--json` summary. Key order is an interface: the first seven keys come first, always.
+pub fn summary(run: &EngineRun) -> Value {
+    let lift_off: Vec<Value> = run
+        .lift_off
+        .iter()
+        .map(|l| {
+            json!({
+                "wheel": l.wheel.name(),
+                "start_s": l.start_s,
+                "end_s": l.end_s,
+                "max_gap_m": l.max_gap_m,
+            })
+        })
+        .collect();
+    json!({
+        "steps": run.steps,
+        "step_cost_us": run.step_cost_us,
+        "peak_heave_m": run.peak_heave_m(),
+        "peak_pitch_rad": run.peak_pitch_rad(),
+        "settle_time_s": run.settle_time_s(),
+        "lift_off": lift_off,
+        "min_speed_kmh": run.min_speed_kmh(),
+        "climbed": run.climbed,
+        "rear_input_start_s": run.rear_input_start_s,
+        "peak_front_rise_m": halfcar::engine::peak_abs(&run.wheels[0].rise_m),
+        "peak_rear_rise_m": halfcar::engine::peak_abs(&run.wheels[1].rise_m),
+    })
+}
+
+pub fn run(args: Args) -> anyhow::Result<()> {
+    let scene = Scene::load(&args.scene)?;
+    let run = engine::run(&scene)?;
+    if let Some(path) = &args.csv {
+        run.to_table().save_csv(path)?;
+    }
+    if args.json {
+        print_json(&summary(&run));
+    } else {
+        println!(
+            "{}: {} steps, {:.2} µs/step",
+            scene.name, run.steps, run.step_cost_us
+        );
+        println!(
+            "peak heave {:.4} m, peak pitch {:.4} rad, settle {}",
+            run.peak_heave_m(),
+            run.peak_pitch_rad(),
+            run.settle_time_s()
+                .map_or("not settled".to_string(), |t| format!("{t:.3} s"))
+        );
+        for l in &run.lift_off {
+            println!(
+                "lift-off {:5} {:.3}..{:.3} s, max gap {:.4} m",
+                l.wheel.name(),
+                l.start_s,
+                l.end_s,
+                l.max_gap_m
+            );
+        }
+        println!("min speed {:.2} km/h", run.min_speed_kmh());
+        if let Some(c) = run.climbed {
+            println!("{}", if c { "climbed" } else { "did not climb" });
+        }
+    }
+    Ok(())
 }

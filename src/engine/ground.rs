@@ -1,0 +1,194 @@
+//! The road as Rapier colliders, and the wheel-to-road gap used for lift-off.
+//!
+//! World x equals the road coordinate s (the front tyre's contact point at t = 0 is at
+//! world x = 0; the car moves toward +x). The road is built from three kinds of pieces:
+//!
+//! - the *level* (flat ground, raised by steps and ramps, lowered inside potholes) as
+//!   cuboids whose tops are the level, so steps and pothole walls are exact vertical faces;
+//! - each smooth profile (bump, washboard, ramp, the pulse's half sine) as a heightfield over
+//!   its extent, standing on the level at its start, with `FIX_INTERNAL_EDGES` so a wheel
+//!   feels no ghost bumps at triangle seams;
+//! - each log as a cylinder lying across the track (axis along z), resting on the level.
+//!
+//! A smooth profile that overlaps a step or a pothole stands on the level at its start; the
+//! scenes do not combine them.
+
+use crate::road::{Road, Shape};
+use rapier3d::prelude::*;
+
+/// Half width of the road across the track (z), m.
+const ROAD_HALF_WIDTH_M: f32 = 1.0;
+/// Thickness of the level cuboids below their top, m.
+const LEVEL_THICKNESS_M: f64 = 1.0;
+/// Largest heightfield cell along the track, m.
+const MAX_CELL_M: f64 = 0.01;
+/// Fewest heightfield cells per profile.
+const MIN_CELLS: usize = 64;
+/// Most heightfield cells per profile (memory bound on very long washboards).
+const MAX_CELLS: usize = 2_000_000;
+
+/// The level of the road at `s_m`, m: steps and finished ramps raise it, potholes lower it.
+pub fn level_m(road: &Road, s_m: f64) -> f64 {
+    road.shapes
+        .iter()
+        .map(|shape| match *shape {
+            Shape::Step { .. } | Shape::Pothole { .. } => shape.height_m(s_m),
+            Shape::Ramp {
+                start_s_m,
+                height_m,
+                length_m,
+            } if s_m >= start_s_m + length_m => height_m,
+            _ => 0.0,
+        })
+        .sum()
+}
+
+/// Height of the road's profile (everything but logs: level plus smooth profiles) at `s_m`, m.
+pub fn profile_m(road: &Road, s_m: f64) -> f64 {
+    road.shapes
+        .iter()
+        .filter(|s| !matches!(s, Shape::Circle { .. }))
+        .map(|s| s.height_m(s_m))
+        .sum()
+}
+
+/// Builds the road colliders over world x in `[x_min, x_max]` with the given friction.
+/// Returns the colliders in a fixed order (level pieces, profiles, logs).
+pub fn colliders(road: &Road, x_min: f64, x_max: f64, friction: f32) -> Vec<Collider> {
+    let mut out = Vec::new();
+    // Breakpoints of the level.
+    let mut cuts = vec![x_min, x_max];
+    for shape in &road.shapes {
+        match *shape {
+            Shape::Step { start_s_m, .. } => cuts.push(start_s_m),
+            Shape::Pothole {
+                start_s_m,
+                length_m,
+                ..
+            } => {
+                cuts.push(start_s_m);
+                cuts.push(start_s_m + length_m);
+            }
+            Shape::Ramp {
+                start_s_m,
+                length_m,
+                ..
+            } => cuts.push(start_s_m + length_m),
+            _ => {}
+        }
+    }
+    cuts.retain(|c| *c >= x_min && *c <= x_max);
+    cuts.sort_by(f64::total_cmp);
+    cuts.dedup();
+    // Merge neighbouring intervals of equal level.
+    let mut pieces: Vec<(f64, f64, f64)> = Vec::new();
+    for w in cuts.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        if b - a <= 0.0 {
+            continue;
+        }
+        let level = level_m(road, 0.5 * (a + b));
+        match pieces.last_mut() {
+            Some(last) if last.2 == level && last.1 == a => last.1 = b,
+            _ => pieces.push((a, b, level)),
+        }
+    }
+    for (a, b, level) in pieces {
+        out.push(
+            ColliderBuilder::cuboid(
+                (0.5 * (b - a)) as f32,
+                (0.5 * LEVEL_THICKNESS_M) as f32,
+                ROAD_HALF_WIDTH_M,
+            )
+            .translation(Vector::new(
+                (0.5 * (a + b)) as f32,
+                (level - 0.5 * LEVEL_THICKNESS_M) as f32,
+                0.0,
+            ))
+            .friction(friction)
+            .build(),
+        );
+    }
+    for shape in &road.shapes {
+        let (start, end) = shape.extent_s_m();
+        let smooth = matches!(
+            shape,
+            Shape::Haversine { .. }
+                | Shape::HalfSine { .. }
+                | Shape::Washboard { .. }
+                | Shape::Ramp { .. }
+        );
+        if !smooth || end <= start {
+            continue;
+        }
+        let length = end - start;
+        let cells = ((length / MAX_CELL_M).ceil() as usize).clamp(MIN_CELLS, MAX_CELLS);
+        let base = level_m(road, start - 1e-9);
+        let heights = Array2::from_fn(2, cells + 1, |_, j| {
+            let s = start + length * j as f64 / cells as f64;
+            shape.height_m(s) as f32
+        });
+        out.push(
+            ColliderBuilder::heightfield_with_flags(
+                heights,
+                Vector::new(length as f32, 1.0, 2.0 * ROAD_HALF_WIDTH_M),
+                HeightFieldFlags::FIX_INTERNAL_EDGES,
+            )
+            .translation(Vector::new((start + 0.5 * length) as f32, base as f32, 0.0))
+            .friction(friction)
+            .build(),
+        );
+    }
+    for shape in &road.shapes {
+        if let Shape::Circle {
+            centre_s_m,
+            radius_m,
+        } = *shape
+        {
+            let base = level_m(road, centre_s_m);
+            out.push(
+                ColliderBuilder::cylinder(ROAD_HALF_WIDTH_M, radius_m as f32)
+                    .rotation(Vector::new(std::f32::consts::FRAC_PI_2, 0.0, 0.0))
+                    .translation(Vector::new(
+                        centre_s_m as f32,
+                        (base + radius_m) as f32,
+                        0.0,
+                    ))
+                    .friction(friction)
+                    .build(),
+            );
+        }
+    }
+    out
+}
+
+/// Shortest distance, m, between a wheel (circle of `radius_m` centred at world (`x_m`, `y_m`))
+/// and the road surface: the level and profiles sampled across the wheel's width, and each log
+/// as its circle. Negative when they overlap.
+pub fn gap_m(road: &Road, x_m: f64, y_m: f64, radius_m: f64) -> f64 {
+    const SAMPLES: usize = 64;
+    let mut gap = f64::INFINITY;
+    let span = 1.5 * radius_m;
+    for i in 0..=SAMPLES {
+        let s = x_m - span + 2.0 * span * i as f64 / SAMPLES as f64;
+        let h = profile_m(road, s);
+        let d = if h >= y_m {
+            -(h - y_m) - radius_m
+        } else {
+            ((s - x_m).powi(2) + (y_m - h).powi(2)).sqrt() - radius_m
+        };
+        gap = gap.min(d);
+    }
+    for shape in &road.shapes {
+        if let Shape::Circle {
+            centre_s_m,
+            radius_m: r_log,
+        } = *shape
+        {
+            let cy = level_m(road, centre_s_m) + r_log;
+            let d = ((x_m - centre_s_m).powi(2) + (y_m - cy).powi(2)).sqrt() - r_log - radius_m;
+            gap = gap.min(d);
+        }
+    }
+    gap
+}

@@ -1,0 +1,448 @@
+//! Building the Rapier world from a scene, stepping it and probing it.
+
+use super::{ground, EngineError, Sample, WheelSample, DIVERGENCE_DISTANCE_M};
+use crate::road::{Road, Shape};
+use crate::scene::{Drive, Obstacle, Scene, WheelShape};
+use crate::vehicle::{AxleId, GRAVITY_M_S2};
+use rapier3d::prelude::*;
+
+/// Speed error that asks for the full drive torque, m/s (torque drive's proportional gain is
+/// `max_drive_torque_nm` over this).
+const DRIVE_FULL_TORQUE_ERROR_M_S: f64 = 0.5;
+/// Road beyond the car's path, m, at each end.
+const ROAD_MARGIN_M: f64 = 10.0;
+
+/// When the input of an axle's wheel begins, s: the earliest time the wheel meets an
+/// obstacle at the scene speed (0 without obstacles or at zero speed). A pulse begins at its
+/// `start_s` (plus `rear_lag_s` at the rear); a log when the wheel first touches it (centre
+/// 2·sqrt(r·R) before the log's centre); any other obstacle at its start.
+pub fn input_start_s(scene: &Scene, axle: AxleId) -> f64 {
+    let v = scene.run.speed_m_s();
+    let behind = match axle {
+        AxleId::Front => 0.0,
+        AxleId::Rear => scene.vehicle.wheelbase_m(),
+    };
+    let r = scene.vehicle.axle(axle).wheel_radius_m;
+    let mut start = f64::INFINITY;
+    for o in &scene.obstacles {
+        let t = match *o {
+            Obstacle::Pulse {
+                start_s,
+                rear_lag_s,
+                ..
+            } => match axle {
+                AxleId::Front => start_s,
+                AxleId::Rear => start_s + rear_lag_s,
+            },
+            _ if v <= 0.0 => continue,
+            _ => {
+                let Some(shape) = Shape::from_obstacle(o, v) else {
+                    continue;
+                };
+                let s = match shape {
+                    Shape::Circle {
+                        centre_s_m,
+                        radius_m,
+                    } => centre_s_m - 2.0 * (r * radius_m).sqrt(),
+                    _ => shape.extent_s_m().0,
+                };
+                (s + behind) / v
+            }
+        };
+        start = start.min(t.max(0.0));
+    }
+    if start.is_finite() {
+        start
+    } else {
+        0.0
+    }
+}
+
+/// One wheel's bodies, joint and constants.
+#[derive(Debug, Clone)]
+struct Wheel {
+    body: RigidBodyHandle,
+    collider: ColliderHandle,
+    joint: ImpulseJointHandle,
+    /// Joint anchor on the chassis (the wheel centre at equilibrium), chassis frame, m.
+    anchor: Vector,
+    radius_m: f64,
+    /// Unwrapped spin angle, rad.
+    spin_rad: f64,
+    /// Last raw spin angle, rad, in (−π, π].
+    last_raw_spin: f64,
+}
+
+/// The half car in a Rapier world, stepped one sample at a time.
+pub struct Simulation {
+    world: PhysicsWorld,
+    chassis: RigidBodyHandle,
+    wheels: [Wheel; 2],
+    drive: Drive,
+    speed_m_s: f64,
+    cg_height_m: f64,
+    chassis_x0_m: f64,
+    dt_s: f64,
+    substep_s: f64,
+    max_drive_torque_nm: f64,
+    drive_gain: f64,
+    steps: usize,
+    done: usize,
+    road: Road,
+    /// End of the last obstacle along the track, m (for `climbed`).
+    road_end_s_m: f64,
+    sample: Sample,
+}
+
+fn pose_xy(x: f64, y: f64, pitch: f64) -> Pose {
+    Pose::from_parts(
+        Vector::new(x as f32, y as f32, 0.0),
+        Rotation::from_rotation_z(pitch as f32),
+    )
+}
+
+/// Angle of a rotation about z, rad (the rotation is about z only: roll and yaw are locked).
+fn angle_z(q: &Rotation) -> f64 {
+    2.0 * (q.z as f64).atan2(q.w as f64)
+}
+
+fn wrap_pi(a: f64) -> f64 {
+    let mut a = a % std::f64::consts::TAU;
+    if a > std::f64::consts::PI {
+        a -= std::f64::consts::TAU;
+    } else if a <= -std::f64::consts::PI {
+        a += std::f64::consts::TAU;
+    }
+    a
+}
+
+impl Simulation {
+    /// Builds the world of a scene at its initial state.
+    pub fn new(scene: &Scene) -> Result<Simulation, EngineError> {
+        let v = &scene.vehicle;
+        let e = &scene.engine;
+        let speed = scene.run.speed_m_s();
+        let mut world = PhysicsWorld::new();
+        world.gravity = Vector::new(0.0, -(GRAVITY_M_S2 as f32), 0.0);
+        let ip = &mut world.integration_parameters;
+        ip.dt = scene.run.timestep_s as f32;
+        ip.num_solver_iterations = e.solver_iterations;
+        ip.contact_softness = SpringCoefficients::new(
+            e.contact_natural_frequency_hz as f32,
+            e.contact_damping_ratio as f32,
+        );
+        // Rapier's own rule: contacts against fixed bodies (the road) twice as stiff.
+        ip.static_contact_softness = SpringCoefficients::new(
+            2.0 * e.contact_natural_frequency_hz as f32,
+            e.contact_damping_ratio as f32,
+        );
+
+        // The road, long enough for the run.
+        let road = Road::from_scene(scene);
+        let travel = speed * scene.run.duration_s;
+        let road_end_s_m = road
+            .shapes
+            .iter()
+            .map(|s| s.extent_s_m().1)
+            .fold(0.0_f64, f64::max);
+        let x_min = -v.wheelbase_m() - v.rear.wheel_radius_m - ROAD_MARGIN_M;
+        let x_max = travel.max(road_end_s_m) + v.front.wheel_radius_m + ROAD_MARGIN_M;
+        for c in ground::colliders(&road, x_min, x_max, e.friction as f32) {
+            world.insert_collider(c, None);
+        }
+
+        // The chassis, CG at rest height plus the initial displacement; front contact at x = 0.
+        let init = scene.initial;
+        let chassis_x0 = -v.front.cg_distance_m;
+        let j0 = v.pitch_inertia_kg_m2 as f32;
+        let chassis = world.insert_body(
+            RigidBodyBuilder::dynamic()
+                .pose(pose_xy(
+                    chassis_x0,
+                    v.cg_height_m + init.heave_m,
+                    init.pitch_rad,
+                ))
+                .additional_mass_properties(MassProperties::new(
+                    Vector::ZERO,
+                    v.mass_kg as f32,
+                    Vector::new(j0, j0, j0),
+                ))
+                .enabled_translations(true, true, false)
+                .enabled_rotations(false, false, true)
+                .linvel(Vector::new(
+                    speed as f32,
+                    init.heave_velocity_m_s as f32,
+                    0.0,
+                ))
+                .angvel(Vector::new(0.0, 0.0, init.pitch_velocity_rad_s as f32))
+                .can_sleep(false),
+        );
+
+        let wheels = AxleId::BOTH.map(|axle| {
+            let a = v.axle(axle);
+            let r = a.wheel_radius_m;
+            let m = a.wheel_mass_kg;
+            // Anchor: the wheel centre at equilibrium, in the chassis frame.
+            let anchor = (v.axle_x_m(axle), r - v.cg_height_m);
+            // Place the wheel on the chassis' (possibly pitched) local vertical, at y = r.
+            let (s, c) = init.pitch_rad.sin_cos();
+            let px = chassis_x0 + c * anchor.0 - s * anchor.1;
+            let py = v.cg_height_m + init.heave_m + s * anchor.0 + c * anchor.1;
+            let lambda = (r - py) / c;
+            let (wx, wy) = (px - s * lambda, py + c * lambda);
+            let spin_inertia = (0.5 * m * r * r) as f32;
+            let body = world.insert_body(
+                RigidBodyBuilder::dynamic()
+                    .translation(Vector::new(wx as f32, wy as f32, 0.0))
+                    .additional_mass_properties(MassProperties::new(
+                        Vector::ZERO,
+                        m as f32,
+                        Vector::new(0.5 * spin_inertia, 0.5 * spin_inertia, spin_inertia),
+                    ))
+                    .enabled_translations(true, true, false)
+                    .enabled_rotations(false, false, true)
+                    .linvel(Vector::new(speed as f32, 0.0, 0.0))
+                    .angvel(Vector::new(0.0, 0.0, -(speed / r) as f32))
+                    .can_sleep(false),
+            );
+            let shape = match e.wheel_shape {
+                WheelShape::Ball => ColliderBuilder::ball(r as f32),
+                WheelShape::Cylinder => {
+                    ColliderBuilder::cylinder((0.5 * e.wheel_width_m) as f32, r as f32)
+                        .rotation(Vector::new(std::f32::consts::FRAC_PI_2, 0.0, 0.0))
+                }
+            };
+            let collider = world.colliders.insert_with_parent(
+                shape.density(0.0).friction(e.friction as f32),
+                body,
+                &mut world.bodies,
+            );
+            // Travel: the motor's target is below the equilibrium by the static sag, so the
+            // spring carries the axle's static load there.
+            let k = a.stiffness_n_per_m;
+            let preload_target = -v.static_load_n(axle) / k;
+            let mut joint = GenericJointBuilder::new(
+                JointAxesMask::LIN_X
+                    | JointAxesMask::LIN_Z
+                    | JointAxesMask::ANG_X
+                    | JointAxesMask::ANG_Y,
+            )
+            .local_anchor1(Vector::new(anchor.0 as f32, anchor.1 as f32, 0.0))
+            .local_anchor2(Vector::ZERO)
+            .motor_model(JointAxis::LinY, MotorModel::ForceBased)
+            .motor_position(
+                JointAxis::LinY,
+                preload_target as f32,
+                k as f32,
+                a.damping_ns_per_m as f32,
+            )
+            .contacts_enabled(false);
+            if a.bump_travel_m.is_some() || a.rebound_travel_m.is_some() {
+                let lo = a.rebound_travel_m.map_or(f32::MAX, |t| t as f32);
+                let hi = a.bump_travel_m.map_or(f32::MAX, |t| t as f32);
+                joint = joint.limits(JointAxis::LinY, [-lo, hi]);
+            }
+            let joint = world
+                .impulse_joints
+                .insert(chassis, body, joint.build(), true);
+            Wheel {
+                body,
+                collider,
+                joint,
+                anchor: Vector::new(anchor.0 as f32, anchor.1 as f32, 0.0),
+                radius_m: r,
+                spin_rad: 0.0,
+                last_raw_spin: 0.0,
+            }
+        });
+
+        if e.drive == Drive::Rig {
+            let carriage = world.insert_body(
+                RigidBodyBuilder::kinematic_velocity_based()
+                    .translation(Vector::new(chassis_x0 as f32, v.cg_height_m as f32, 0.0))
+                    .linvel(Vector::new(speed as f32, 0.0, 0.0))
+                    .can_sleep(false),
+            );
+            let hold_x = GenericJointBuilder::new(JointAxesMask::LIN_X)
+                .local_anchor1(Vector::ZERO)
+                .local_anchor2(Vector::ZERO)
+                .contacts_enabled(false)
+                .build();
+            world.impulse_joints.insert(carriage, chassis, hold_x, true);
+        }
+
+        let dt = scene.run.timestep_s;
+        let mut sim = Simulation {
+            world,
+            chassis,
+            wheels,
+            drive: e.drive,
+            speed_m_s: speed,
+            cg_height_m: v.cg_height_m,
+            chassis_x0_m: chassis_x0,
+            dt_s: dt,
+            substep_s: dt / e.solver_iterations as f64,
+            max_drive_torque_nm: e.max_drive_torque_nm,
+            drive_gain: e.max_drive_torque_nm / DRIVE_FULL_TORQUE_ERROR_M_S,
+            steps: scene.run.steps(),
+            done: 0,
+            road,
+            road_end_s_m,
+            sample: Sample::default(),
+        };
+        sim.sample = sim.probe(0.0);
+        // At t = 0 no step has been solved yet: the wheels rest on the road by construction,
+        // carrying the static axle load plus their own weight.
+        for axle in AxleId::BOTH {
+            let w = &mut sim.sample.wheels[axle as usize];
+            w.in_contact = true;
+            w.normal_force_n = v.static_load_n(axle) + v.axle(axle).wheel_mass_kg * GRAVITY_M_S2;
+            w.force_n = v.static_load_n(axle) + v.axle(axle).stiffness_n_per_m * w.deflection_m;
+        }
+        sim.check(0.0)?;
+        Ok(sim)
+    }
+
+    /// Steps of the scene's duration.
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+
+    /// The current sample (t = 0 before the first step).
+    pub fn sample(&self) -> &Sample {
+        &self.sample
+    }
+
+    /// The road the world was built from.
+    pub fn road(&self) -> &Road {
+        &self.road
+    }
+
+    /// The Rapier world, read-only (for recorders that draw the colliders).
+    pub fn world(&self) -> &PhysicsWorld {
+        &self.world
+    }
+
+    /// For `drive = "torque"`: whether both wheel centres are past the end of the last
+    /// obstacle; `None` for the rig drive.
+    pub fn climbed(&self) -> Option<bool> {
+        (self.drive == Drive::Torque)
+            .then(|| self.sample.wheels.iter().all(|w| w.x_m > self.road_end_s_m))
+    }
+
+    /// Advances one timestep and returns the new sample. Errors when a body diverges or the
+    /// run's steps are done.
+    pub fn step(&mut self) -> Result<&Sample, EngineError> {
+        if self.done >= self.steps {
+            return Err(EngineError::Finished { steps: self.steps });
+        }
+        let torque = if self.drive == Drive::Torque {
+            let error = self.speed_m_s - self.sample.forward_speed_m_s;
+            let tau = (self.drive_gain * error)
+                .clamp(-self.max_drive_torque_nm, self.max_drive_torque_nm);
+            let rear = self.wheels[AxleId::Rear as usize].body;
+            let wheel = &mut self.world.bodies[rear];
+            wheel.reset_torques(false);
+            wheel.add_torque(Vector::new(0.0, 0.0, -tau as f32), false);
+            let chassis = &mut self.world.bodies[self.chassis];
+            chassis.reset_torques(false);
+            chassis.add_torque(Vector::new(0.0, 0.0, tau as f32), false);
+            tau
+        } else {
+            0.0
+        };
+        self.world.step();
+        self.done += 1;
+        let t = self.done as f64 * self.dt_s;
+        self.sample = self.probe(t);
+        self.sample.drive_torque_nm = torque;
+        self.check(t)?;
+        Ok(&self.sample)
+    }
+
+    /// Checks every body for NaN or flying off.
+    fn check(&self, t: f64) -> Result<(), EngineError> {
+        let nominal_x = self.chassis_x0_m + self.speed_m_s * t;
+        let bodies = [
+            ("chassis", self.chassis),
+            ("front wheel", self.wheels[0].body),
+            ("rear wheel", self.wheels[1].body),
+        ];
+        for (name, h) in bodies {
+            let b = &self.world.bodies[h];
+            let p = b.translation();
+            let vel = b.linvel();
+            let finite = p.is_finite() && vel.is_finite() && b.angvel().is_finite();
+            if !finite {
+                return Err(EngineError::Diverged {
+                    t_s: t,
+                    body: name,
+                    what: "state is not finite (NaN or infinite)".into(),
+                });
+            }
+            let d =
+                ((p.x as f64 - nominal_x).powi(2) + (p.y as f64 - self.cg_height_m).powi(2)).sqrt();
+            if d > DIVERGENCE_DISTANCE_M {
+                return Err(EngineError::Diverged {
+                    t_s: t,
+                    body: name,
+                    what: format!(
+                        "is {d:.3e} m from where the car should be (limit {DIVERGENCE_DISTANCE_M} m)"
+                    ),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Reads the sample at time `t` from the world.
+    fn probe(&mut self, t: f64) -> Sample {
+        let cb = &self.world.bodies[self.chassis];
+        let c_pos = cb.translation();
+        let c_rot = *cb.rotation();
+        let c_vel = cb.linvel();
+        let c_ang = cb.angvel();
+        let pitch = angle_z(&c_rot);
+        let mut wheels = [WheelSample::default(); 2];
+        for (i, w) in self.wheels.iter_mut().enumerate() {
+            let wb = &self.world.bodies[w.body];
+            let p = wb.translation();
+            let rel = c_rot.inverse() * (p - c_pos) - w.anchor;
+            let raw = angle_z(wb.rotation());
+            w.spin_rad += wrap_pi(raw - w.last_raw_spin);
+            w.last_raw_spin = raw;
+            let motor_impulse = self.world.impulse_joints.get(w.joint).map_or(0.0, |j| {
+                j.data.motors[JointAxis::LinY as usize].impulse as f64
+            });
+            let impulse: f64 = self
+                .world
+                .narrow_phase
+                .contact_pairs_with(w.collider)
+                .map(|pair| pair.total_impulse_magnitude() as f64)
+                .sum();
+            wheels[i] = WheelSample {
+                x_m: p.x as f64,
+                y_m: p.y as f64,
+                spin_rad: w.spin_rad,
+                rise_m: p.y as f64 - w.radius_m,
+                deflection_m: rel.y as f64,
+                force_n: motor_impulse / self.substep_s,
+                in_contact: impulse > 0.0,
+                normal_force_n: impulse / self.dt_s,
+            };
+        }
+        Sample {
+            t_s: t,
+            heave_m: c_pos.y as f64 - self.cg_height_m,
+            pitch_rad: pitch,
+            heave_velocity_m_s: c_vel.y as f64,
+            pitch_velocity_rad_s: c_ang.z as f64,
+            chassis_x_m: c_pos.x as f64,
+            chassis_y_m: c_pos.y as f64,
+            chassis_pitch_rad: pitch,
+            wheels,
+            forward_speed_m_s: c_vel.x as f64,
+            drive_torque_nm: 0.0,
+        }
+    }
+}
