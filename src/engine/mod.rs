@@ -35,7 +35,7 @@ pub mod metrics;
 mod sim;
 
 pub use metrics::{nrmse, peak_abs, settle_time_s};
-pub use sim::{input_start_s, Simulation};
+pub use sim::{motor_damping, Simulation};
 
 use crate::output::Table;
 use crate::scene::Scene;
@@ -181,7 +181,8 @@ pub struct EngineRun {
     /// For `drive = "torque"`: whether both wheels got past every obstacle; `None` for the rig.
     pub climbed: Option<bool>,
     /// When the rear wheel's input begins, s (0 without obstacles): the origin of
-    /// [`EngineRun::settle_time_s`].
+    /// [`EngineRun::settle_time_s`], from [`crate::linear::response::rear_input_onset_s`] so
+    /// both models measure settling from the same moment.
     pub rear_input_start_s: f64,
 }
 
@@ -273,7 +274,7 @@ pub fn run_observed(
         steps,
         stepping.as_secs_f64() * 1e6 / steps.max(1) as f64,
         climbed,
-        input_start_s(scene, AxleId::Rear),
+        crate::linear::response::rear_input_onset_s(scene),
     ))
 }
 

@@ -1,8 +1,8 @@
 //! Building the Rapier world from a scene, stepping it and probing it.
 
 use super::{ground, EngineError, Sample, WheelSample, DIVERGENCE_DISTANCE_M};
-use crate::road::{Road, Shape};
-use crate::scene::{Drive, Obstacle, Scene, WheelShape};
+use crate::road::Road;
+use crate::scene::{Drive, Scene, WheelShape};
 use crate::vehicle::{AxleId, GRAVITY_M_S2};
 use rapier3d::prelude::*;
 
@@ -12,50 +12,22 @@ const DRIVE_FULL_TORQUE_ERROR_M_S: f64 = 0.5;
 /// Road beyond the car's path, m, at each end.
 const ROAD_MARGIN_M: f64 = 10.0;
 
-/// When the input of an axle's wheel begins, s: the earliest time the wheel meets an
-/// obstacle at the scene speed (0 without obstacles or at zero speed). A pulse begins at its
-/// `start_s` (plus `rear_lag_s` at the rear); a log when the wheel first touches it (centre
-/// 2·sqrt(r·R) before the log's centre); any other obstacle at its start.
-pub fn input_start_s(scene: &Scene, axle: AxleId) -> f64 {
-    let v = scene.run.speed_m_s();
-    let behind = match axle {
-        AxleId::Front => 0.0,
-        AxleId::Rear => scene.vehicle.wheelbase_m(),
-    };
-    let r = scene.vehicle.axle(axle).wheel_radius_m;
-    let mut start = f64::INFINITY;
-    for o in &scene.obstacles {
-        let t = match *o {
-            Obstacle::Pulse {
-                start_s,
-                rear_lag_s,
-                ..
-            } => match axle {
-                AxleId::Front => start_s,
-                AxleId::Rear => start_s + rear_lag_s,
-            },
-            _ if v <= 0.0 => continue,
-            _ => {
-                let Some(shape) = Shape::from_obstacle(o, v) else {
-                    continue;
-                };
-                let s = match shape {
-                    Shape::Circle {
-                        centre_s_m,
-                        radius_m,
-                    } => centre_s_m - 2.0 * (r * radius_m).sqrt(),
-                    _ => shape.extent_s_m().0,
-                };
-                (s + behind) / v
-            }
-        };
-        start = start.min(t.max(0.0));
-    }
-    if start.is_finite() {
-        start
-    } else {
-        0.0
-    }
+/// Smallest share of k·h kept as numerical damping when c is (nearly) zero, so the motor's
+/// coefficients stay finite.
+const MIN_NUMERICAL_DAMPING_SHARE: f64 = 0.01;
+
+/// The damping to give Rapier's force-based motor so that the *discrete* spring-damper is the
+/// axle's k and c, N·s/m.
+///
+/// Rapier solves the motor implicitly at the substep h: its force is
+/// F = −k (x + h v') − c v' with v' the end-of-substep velocity, i.e. backward Euler, which is
+/// the spring plus an extra damping k·h. Measured, that extra damping alone drains 39 % of an
+/// undamped car's energy in 10 s at 1 ms and 4 iterations. Handing the motor c − k·h instead
+/// gives F = −k x − c v': symplectic Euler, which keeps the energy. When c < 1 % of k·h the
+/// motor keeps that 1 % (its coefficients divide by c' + k·h).
+pub fn motor_damping(stiffness_n_per_m: f64, damping_ns_per_m: f64, substep_s: f64) -> f64 {
+    let kh = stiffness_n_per_m * substep_s;
+    damping_ns_per_m.max(MIN_NUMERICAL_DAMPING_SHARE * kh) - kh
 }
 
 /// One wheel's bodies, joint and constants.
@@ -136,6 +108,8 @@ impl Simulation {
             2.0 * e.contact_natural_frequency_hz as f32,
             e.contact_damping_ratio as f32,
         );
+
+        let substep = scene.run.timestep_s / e.solver_iterations as f64;
 
         // The road, long enough for the run.
         let road = Road::from_scene(scene);
@@ -221,6 +195,7 @@ impl Simulation {
             // spring carries the axle's static load there.
             let k = a.stiffness_n_per_m;
             let preload_target = -v.static_load_n(axle) / k;
+            let damping = motor_damping(k, a.damping_ns_per_m, substep);
             let mut joint = GenericJointBuilder::new(
                 JointAxesMask::LIN_X
                     | JointAxesMask::LIN_Z
@@ -234,7 +209,7 @@ impl Simulation {
                 JointAxis::LinY,
                 preload_target as f32,
                 k as f32,
-                a.damping_ns_per_m as f32,
+                damping as f32,
             )
             .contacts_enabled(false);
             if a.bump_travel_m.is_some() || a.rebound_travel_m.is_some() {

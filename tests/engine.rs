@@ -1,0 +1,439 @@
+//! Acceptance tests of the Rapier engine model (issue 4): static equilibrium, free vibration
+//! against the linear model, energy, the log, torque drive, determinism.
+//!
+//! Every tolerance states where its reference comes from and what error budget it allows.
+
+use halfcar::engine::{self, nrmse, EngineError, EngineRun, Simulation};
+use halfcar::linear::{modes, Matrices};
+use halfcar::vehicle::{AxleId, GRAVITY_M_S2};
+use halfcar::Scene;
+use nalgebra::Vector4;
+use std::path::Path;
+
+/// The paper's car (Table 1), as in scenes/baja-paper.toml; `{front_c}` and `{rear_c}` are the
+/// damping lines, `{extra}` goes into [vehicle].
+const CAR: &str = r#"
+[vehicle]
+mass_kg = 103.5
+pitch_inertia_kg_m2 = 64.35
+{extra}
+[vehicle.front]
+cg_distance_m = 0.708
+stiffness_n_per_m = 9859.46
+{front_c}
+[vehicle.rear]
+cg_distance_m = 0.630
+stiffness_n_per_m = 18402.70
+{rear_c}
+"#;
+
+const DAMPED: (&str, &str) = ("damping_ratio = 0.4", "damping_ratio = 0.4");
+const UNDAMPED: (&str, &str) = ("damping_ns_per_m = 0.0", "damping_ns_per_m = 0.0");
+
+fn scene(damping: (&str, &str), extra_vehicle: &str, rest: &str) -> Scene {
+    let text = format!(
+        "name = \"test\"\n{}\n{}",
+        CAR.replace("{front_c}", damping.0)
+            .replace("{rear_c}", damping.1)
+            .replace("{extra}", extra_vehicle),
+        rest
+    );
+    Scene::from_toml_str(&text, Path::new("test.toml")).expect("test scene is valid")
+}
+
+/// Free vibration on a flat road at rest speed: the kick of `[initial]`.
+fn free_scene(damping: (&str, &str), extra_vehicle: &str, duration_s: f64, engine: &str) -> Scene {
+    scene(
+        damping,
+        extra_vehicle,
+        &format!(
+            "[run]\nspeed_kmh = 0.0\nduration_s = {duration_s}\ntimestep_s = 0.001\n\
+             [initial]\nheave_m = 0.02\npitch_rad = 0.02\n{engine}"
+        ),
+    )
+}
+
+/// The linear model's free response x(t) = exp(A t) x0 at the engine's sample times.
+fn linear_free(scene: &Scene, t: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let a = Matrices::new(&scene.vehicle).state_matrix();
+    let i = scene.initial;
+    let x0 = Vector4::new(
+        i.heave_m,
+        i.pitch_rad,
+        i.heave_velocity_m_s,
+        i.pitch_velocity_rad_s,
+    );
+    t.iter()
+        .map(|&t| {
+            let x = (a * t).exp() * x0;
+            (x[0], x[1])
+        })
+        .unzip()
+}
+
+fn free_nrmse(scene: &Scene) -> (f64, f64, EngineRun) {
+    let run = engine::run(scene).expect("runs");
+    let (y, th) = linear_free(scene, &run.t_s);
+    (nrmse(&run.heave_m, &y), nrmse(&run.pitch_rad, &th), run)
+}
+
+/// Contact settings of these tests: Rapier's contact natural frequency at 300 Hz (600 Hz
+/// against the fixed road), damping ratio 10 (Rapier's). Why: Rapier's soft contact is a
+/// spring of the wheel's mass times ω², in series with the suspension. At the scene default
+/// (30 Hz, so 60 Hz against the road) a 2 kg wheel under ~500 N sinks
+/// F / (m (2π·60)²) = 1.75 mm, which alone is 6 % of a 3 cm free-vibration swing (see
+/// `default_contacts_sink_the_wheels_as_predicted`). At 600 Hz the sink is 0.018 mm and the
+/// series compliance 0.3 % of k_f.
+const STIFF: &str = "[engine]\ncontact_natural_frequency_hz = 300.0";
+
+/// Sample times are k·timestep for k = 0..=steps; streaming `Simulation::step` gives the
+/// same samples as `run`, and stepping past the end is an error.
+#[test]
+fn stepping_streams_the_same_samples_as_run() {
+    let s = free_scene(DAMPED, "", 0.05, STIFF);
+    let run = engine::run(&s).unwrap();
+    assert_eq!(run.steps, 50);
+    assert_eq!(run.t_s.len(), 51);
+    assert_eq!(run.t_s[0], 0.0);
+    assert_eq!(run.t_s[50], 50.0 * 0.001);
+    let mut sim = Simulation::new(&s).unwrap();
+    assert_eq!(sim.sample().heave_m, run.heave_m[0]);
+    for k in 1..=50 {
+        let sample = sim.step().unwrap();
+        assert_eq!(sample.t_s, run.t_s[k]);
+        assert_eq!(sample.heave_m, run.heave_m[k]);
+        assert_eq!(sample.wheels[1].force_n, run.wheels[1].force_n[k]);
+    }
+    assert!(matches!(
+        sim.step(),
+        Err(EngineError::Finished { steps: 50 })
+    ));
+    let mut seen = 0;
+    engine::run_observed(&s, &mut |_| seen += 1).unwrap();
+    assert_eq!(seen, 51);
+}
+
+/// Static equilibrium, found by construction and verified by settling for 2 s: the spring
+/// forces are M·g split by the axle loads (`Vehicle::static_load_n`, M·g·l_other/L), the sag
+/// is that over k, the CG stands at `cg_height_m` and the wheel centres at the wheel radius,
+/// the road carries the whole weight. Tolerance 0.1 % (the issue's); the budget: contact sink
+/// 0.018 mm at 600 Hz (0.006 % of 0.29 m), f32 positions ~3e-8 m, f32 forces ~1e-5 relative.
+#[test]
+fn static_equilibrium_matches_axle_loads() {
+    let s = scene(
+        DAMPED,
+        "",
+        &format!("[run]\nspeed_kmh = 0.0\nduration_s = 2.0\ntimestep_s = 0.001\n{STIFF}"),
+    );
+    let v = s.vehicle;
+    let run = engine::run(&s).unwrap();
+    let last = run.steps;
+    let rel = |got: f64, want: f64| ((got - want) / want).abs();
+    let cg_y = v.cg_height_m + run.heave_m[last];
+    assert!(rel(cg_y, v.cg_height_m) < 1e-3, "CG at {cg_y} m");
+    for axle in AxleId::BOTH {
+        let w = run.wheel(axle);
+        let a = v.axle(axle);
+        let load = v.static_load_n(axle);
+        let expected =
+            v.mass_kg * GRAVITY_M_S2 * v.axle(other(axle)).cg_distance_m / v.wheelbase_m();
+        assert!((load - expected).abs() < 1e-9);
+        let force = w.force_n[last];
+        assert!(
+            rel(force, load) < 1e-3,
+            "{axle:?}: spring force {force} N, load {load} N"
+        );
+        let sag = force / a.stiffness_n_per_m;
+        assert!(
+            rel(sag, v.static_sag_m(axle)) < 1e-3,
+            "{axle:?}: sag {sag} m"
+        );
+        assert!(w.deflection_m[last].abs() < 1e-3 * v.static_sag_m(axle));
+        let centre = a.wheel_radius_m + w.rise_m[last];
+        assert!(
+            rel(centre, a.wheel_radius_m) < 1e-3,
+            "{axle:?}: wheel centre at {centre} m"
+        );
+        assert_eq!(w.contact[last], 1.0);
+    }
+    let weight = (v.mass_kg + v.front.wheel_mass_kg + v.rear.wheel_mass_kg) * GRAVITY_M_S2;
+    let carried = run.wheels[0].normal_force_n[last] + run.wheels[1].normal_force_n[last];
+    assert!(
+        rel(carried, weight) < 1e-3,
+        "road carries {carried} N of {weight} N"
+    );
+}
+
+fn other(axle: AxleId) -> AxleId {
+    match axle {
+        AxleId::Front => AxleId::Rear,
+        AxleId::Rear => AxleId::Front,
+    }
+}
+
+/// The scene-default contact (30 Hz, 60 Hz against the road) is a spring of the wheel's mass
+/// times (2π·60 Hz)² under the wheel: it sinks by (axle load + wheel weight) / (m ω²),
+/// 1.75 mm front. This is the documented cost of the default; checked to 2 % (the steady
+/// state of Rapier's soft constraint, measured 0.2 % off the ideal spring).
+#[test]
+fn default_contacts_sink_the_wheels_as_predicted() {
+    let s = scene(
+        DAMPED,
+        "",
+        "[run]\nspeed_kmh = 0.0\nduration_s = 2.0\ntimestep_s = 0.001",
+    );
+    let v = s.vehicle;
+    let run = engine::run(&s).unwrap();
+    for axle in AxleId::BOTH {
+        let a = v.axle(axle);
+        let load = v.static_load_n(axle) + a.wheel_mass_kg * GRAVITY_M_S2;
+        let omega = std::f64::consts::TAU * 2.0 * s.engine.contact_natural_frequency_hz;
+        let predicted = load / (a.wheel_mass_kg * omega * omega);
+        let sink = -run.wheel(axle).rise_m[run.steps];
+        assert!(
+            ((sink - predicted) / predicted).abs() < 0.02,
+            "{axle:?}: sink {sink} m, predicted {predicted} m"
+        );
+    }
+}
+
+/// Free vibration, hub at CG height (the default `cg_height_m`): a 2 cm / 0.02 rad kick on a
+/// flat road against the linear free response exp(A t) x0 over 3 s. Tolerance 1 % NRMSE (the
+/// issue's). Measured (this machine, 1 ms): 4 iterations heave 0.07 %, pitch 0.04 %;
+/// 1 iteration 0.11 % / 0.17 %. Budget: contact compliance 0.3 % of k_f, the motor's implicit
+/// integration at the substep (~1e-4 m against the continuous solution), f32.
+#[test]
+fn free_vibration_matches_linear_model() {
+    for iterations in [1, 4] {
+        let engine = format!("{STIFF}\nsolver_iterations = {iterations}");
+        let s = free_scene(DAMPED, "", 3.0, &engine);
+        let (heave, pitch, _) = free_nrmse(&s);
+        eprintln!(
+            "free vibration, {iterations} iterations: NRMSE heave {heave:.5}, pitch {pitch:.5}"
+        );
+        assert!(heave < 0.01, "{iterations} it: heave NRMSE {heave}");
+        assert!(pitch < 0.01, "{iterations} it: pitch NRMSE {pitch}");
+    }
+}
+
+/// Hub 0.3 m below the CG (`cg_height_m` = 0.59 m, wheel radius 0.29 m). The engine departs
+/// from the 2-DOF model, mostly in pitch (measured NRMSE: pitch 0.44 %, heave 0.13 %), for a
+/// physical reason: the suspension axis is fixed to the body, so when the body pitches by θ the
+/// road's vertical reaction N on each wheel has a component N·θ across that axis, which the
+/// joint carries into the body at the hub, h = 0.3 m below the CG. That is a moment h·N·θ in
+/// the direction of θ: a negative (destabilizing) geometric pitch stiffness h·ΣN = h·M·g
+/// ≈ 305 N·m/rad against K_θθ = k_f l_f² + k_r l_r² ≈ 12 246 N·m/rad (2.5 %). Adding it to the
+/// linear model's K_θθ, together with the inertia of the rolling wheels that the hub drags
+/// back and forth by h·θ (pitch inertia + Σ 1.5·m·h² = 0.54 kg·m², 0.8 % of J0), must remove
+/// most of the difference; measured, the pitch NRMSE drops from 0.42 % to 0.06 %, the level
+/// of the hub-at-CG case, which proves the cause. (Undamped, the pitch mode runs 1.4 % slow
+/// and the bounce mode 0.3 % slow with the hub there.)
+#[test]
+fn hub_below_cg_adds_geometric_pitch_stiffness() {
+    let s = free_scene(DAMPED, "cg_height_m = 0.59", 3.0, STIFF);
+    let (heave, pitch, run) = free_nrmse(&s);
+    eprintln!("hub 0.3 m below CG: NRMSE heave {heave:.5}, pitch {pitch:.5}");
+    assert!(pitch > 0.002 && pitch < 0.01, "pitch NRMSE {pitch}");
+    let v = s.vehicle;
+    let h = v.cg_height_m - v.front.wheel_radius_m;
+    let mut m = Matrices::new(&v);
+    m.stiffness[(1, 1)] -= h * v.mass_kg * GRAVITY_M_S2;
+    // The rolling wheels (mass m, spin inertia m r²/2) at the hub, h below the CG, move
+    // by h·θ when the body pitches about its x-held CG: pitch inertia + Σ 1.5 m h².
+    m.mass[(1, 1)] += 1.5 * (v.front.wheel_mass_kg + v.rear.wheel_mass_kg) * h * h;
+    let a = m.state_matrix();
+    let x0 = Vector4::new(0.02, 0.02, 0.0, 0.0);
+    let (y, th): (Vec<f64>, Vec<f64>) = run
+        .t_s
+        .iter()
+        .map(|&t| {
+            let x = (a * t).exp() * x0;
+            (x[0], x[1])
+        })
+        .unzip();
+    let corrected = nrmse(&run.pitch_rad, &th);
+    eprintln!(
+        "  with K_θθ − h·M·g and the wheels' inertia: heave {:.5}, pitch {corrected:.5}",
+        nrmse(&run.heave_m, &y)
+    );
+    assert!(
+        corrected < 0.5 * pitch,
+        "corrected pitch NRMSE {corrected} vs {pitch}"
+    );
+}
+
+/// Undamped car (c = 0): the modal coordinates η = Φᵀ M q of the engine's ring-down oscillate
+/// at the frequencies of `linear::modes` (from zero crossings over 5 s, about 10 to 14
+/// periods, crossing times interpolated to ~1e-5 s, so the estimate is good to ~0.01 %).
+/// Tolerance 1 % (the issue's); the contact compliance alone lowers them ~0.15 %.
+#[test]
+fn ring_down_frequencies_match_modes() {
+    let s = free_scene(UNDAMPED, "", 5.0, STIFF);
+    let run = engine::run(&s).unwrap();
+    let v = s.vehicle;
+    for mode in modes(&v) {
+        let eta: Vec<f64> = run
+            .heave_m
+            .iter()
+            .zip(&run.pitch_rad)
+            .map(|(y, th)| {
+                mode.shape[0] * v.mass_kg * y + mode.shape[1] * v.pitch_inertia_kg_m2 * th
+            })
+            .collect();
+        let mut crossings = Vec::new();
+        for k in 1..eta.len() {
+            if (eta[k - 1] < 0.0) != (eta[k] < 0.0) {
+                let f = eta[k - 1] / (eta[k - 1] - eta[k]);
+                crossings.push(run.t_s[k - 1] + f * (run.t_s[k] - run.t_s[k - 1]));
+            }
+        }
+        assert!(crossings.len() > 10, "{} crossings", crossings.len());
+        let span = crossings.last().unwrap() - crossings[0];
+        let f = (crossings.len() - 1) as f64 / (2.0 * span);
+        let err = (f - mode.frequency_hz) / mode.frequency_hz;
+        eprintln!(
+            "{:?} mode: engine {f:.4} Hz, linear {:.4} Hz ({:+.3} %)",
+            mode.kind,
+            mode.frequency_hz,
+            100.0 * err
+        );
+        assert!(err.abs() < 0.01);
+    }
+}
+
+/// Undamped, flat road, 10 s at 1 ms: the suspension energy
+/// E = ½Mẏ² + ½J θ̇² + Σ (½ k d² + F₀ d) + M g y (d the deflection from equilibrium, F₀ the
+/// static load; the linear terms are the preload's and gravity's, which cancel to first
+/// order) stays within 2 % of its initial value (the issue's bound). The wheels stand still on
+/// the road and carry no kinetic energy worth counting (their rise is ~1e-5 m).
+#[test]
+fn undamped_energy_is_conserved() {
+    let s = free_scene(UNDAMPED, "", 10.0, STIFF);
+    let run = engine::run(&s).unwrap();
+    let v = s.vehicle;
+    let energy = |k: usize| {
+        let mut e = 0.5 * v.mass_kg * run.heave_velocity_m_s[k].powi(2)
+            + 0.5 * v.pitch_inertia_kg_m2 * run.pitch_velocity_rad_s[k].powi(2)
+            + v.mass_kg * GRAVITY_M_S2 * run.heave_m[k];
+        for axle in AxleId::BOTH {
+            let d = run.wheel(axle).deflection_m[k];
+            e += 0.5 * v.axle(axle).stiffness_n_per_m * d * d + v.static_load_n(axle) * d;
+        }
+        e
+    };
+    let e0 = energy(0);
+    let worst = (0..=run.steps)
+        .map(|k| (energy(k) - e0).abs() / e0)
+        .fold(0.0, f64::max);
+    eprintln!(
+        "undamped 10 s: E0 = {e0:.4} J, worst drift {:.4} %",
+        100.0 * worst
+    );
+    assert!(worst < 0.02, "energy drift {worst}");
+}
+
+fn log_scene(speed_kmh: f64, duration_s: f64, engine: &str) -> Scene {
+    scene(
+        DAMPED,
+        "",
+        &format!(
+            "[run]\nspeed_kmh = {speed_kmh}\nduration_s = {duration_s}\ntimestep_s = 0.001\n\
+             [[obstacle]]\nkind = \"log\"\nat_m = 2.0\ndiameter_m = 0.4\n{engine}"
+        ),
+    )
+}
+
+/// The 40 cm log at 20 km/h, rig drive (scenes/baja-log.toml as shipped): both wheels leave
+/// the ground for a long flight and the whole car is thrown several tenths of a metre
+/// (DESIGN.md measured 0.7-1 m). Bounds: each wheel is off the ground for over 0.2 s with a
+/// gap over 0.2 m, and the CG rises over 0.3 m.
+#[test]
+fn log_at_20_kmh_throws_the_car() {
+    let s = Scene::load(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/baja-log.toml")).unwrap();
+    let run = engine::run(&s).unwrap();
+    eprintln!(
+        "log: peak heave {:.3} m, peak pitch {:.3} rad",
+        run.peak_heave_m(),
+        run.peak_pitch_rad()
+    );
+    for axle in AxleId::BOTH {
+        let longest = run
+            .lift_off
+            .iter()
+            .filter(|l| l.wheel == axle)
+            .max_by(|a, b| (a.end_s - a.start_s).total_cmp(&(b.end_s - b.start_s)))
+            .unwrap_or_else(|| panic!("{axle:?} never leaves the ground"));
+        eprintln!(
+            "  {axle:?}: {:.3}..{:.3} s, gap {:.3} m",
+            longest.start_s, longest.end_s, longest.max_gap_m
+        );
+        assert!(longest.end_s - longest.start_s > 0.2);
+        assert!(longest.max_gap_m > 0.2);
+    }
+    let peak_rise = run.heave_m.iter().fold(f64::MIN, |m, v| m.max(*v));
+    assert!(peak_rise > 0.3, "CG rose only {peak_rise} m");
+    // Rig drive: the speed never changes.
+    assert!((run.min_speed_kmh() - 20.0).abs() < 0.01);
+    assert_eq!(run.climbed, None);
+}
+
+/// Torque drive at 5 km/h (6 s), rear wheel driven, 400 N·m cap. Over the 40 cm log the
+/// car fails and rolls back: the log is taller than the 0.29 m wheel, so the front wheel meets
+/// it almost head-on (contact normal 0.09 m below the wheel centre over a 0.48 m lever,
+/// 2·sqrt(r·R)), and lifting the ~500 N front load needs a push of ~500·0.48/0.09 ≈ 2.7 kN,
+/// five times what the rear tyre can transmit (μ·N_rear ≈ 560 N). Over a 10 cm log (below
+/// the wheel centre) the same car climbs. The run says which (`climbed`), and the answer
+/// agrees with where the rear wheel ended up.
+#[test]
+fn torque_drive_says_whether_it_climbed() {
+    for (diameter, expect) in [(0.4, false), (0.1, true)] {
+        let s = scene(
+            DAMPED,
+            "",
+            &format!(
+                "[run]\nspeed_kmh = 5.0\nduration_s = 6.0\ntimestep_s = 0.001\n\
+                 [[obstacle]]\nkind = \"log\"\nat_m = 2.0\ndiameter_m = {diameter}\n\
+                 [engine]\ndrive = \"torque\"\nmax_drive_torque_nm = 400.0"
+            ),
+        );
+        let run = engine::run(&s).unwrap();
+        let rear_x = *run.wheel(AxleId::Rear).x_m.last().unwrap();
+        eprintln!(
+            "torque drive over a {diameter} m log: climbed {:?}, rear wheel at {rear_x:.3} m, min speed {:.2} km/h",
+            run.climbed,
+            run.min_speed_kmh()
+        );
+        assert_eq!(run.climbed, Some(expect), "log {diameter} m");
+        assert_eq!(rear_x > 2.0 + diameter, expect);
+    }
+}
+
+/// Same scene, same output, bit for bit.
+#[test]
+fn runs_are_bit_identical() {
+    let s = log_scene(20.0, 1.5, "");
+    let a = engine::run(&s).unwrap();
+    let b = engine::run(&s).unwrap();
+    assert_eq!(a.to_table(), b.to_table());
+    assert_eq!(a.lift_off, b.lift_off);
+}
+
+/// An absurd initial heave rate (10⁶ m/s) flies the car off: the run stops with an error
+/// naming the time and the body.
+#[test]
+fn divergence_names_time_and_body() {
+    let s = scene(
+        DAMPED,
+        "",
+        "[run]\nspeed_kmh = 0.0\nduration_s = 1.0\ntimestep_s = 0.001\n[initial]\nheave_velocity_m_s = 1.0e6",
+    );
+    match engine::run(&s) {
+        Err(e @ EngineError::Diverged { t_s, body, .. }) => {
+            eprintln!("{e}");
+            // Rapier caps speeds at 400 m/s, so the car needs ~0.25-0.5 s to get 100 m away.
+            assert!(["chassis", "front wheel", "rear wheel"].contains(&body));
+            assert!(t_s > 0.0 && t_s < 1.0, "{t_s}");
+        }
+        other => panic!("expected divergence, got {other:?}"),
+    }
+}
