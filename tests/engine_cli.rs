@@ -1,0 +1,156 @@
+//! `halfcar run` through the real binary: the --json keys, the CSV, and the exit codes.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn halfcar(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_halfcar"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn scene_path(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("scenes")
+        .join(name)
+}
+
+const SHORT_LOG: &str = r#"
+name = "short log run"
+[vehicle]
+mass_kg = 103.5
+pitch_inertia_kg_m2 = 64.35
+[vehicle.front]
+cg_distance_m = 0.708
+stiffness_n_per_m = 9859.46
+damping_ratio = 0.4
+[vehicle.rear]
+cg_distance_m = 0.630
+stiffness_n_per_m = 18402.70
+damping_ratio = 0.4
+[run]
+speed_kmh = 20.0
+duration_s = 1.0
+timestep_s = 0.001
+[[obstacle]]
+kind = "log"
+at_m = 1.0
+diameter_m = 0.4
+"#;
+
+#[test]
+fn json_summary_has_the_interface_keys_in_order() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("log.toml");
+    std::fs::write(&scene, SHORT_LOG).unwrap();
+    let out = halfcar(&["run", scene.to_str().unwrap(), "--json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let keys: Vec<&str> = v.as_object().unwrap().keys().map(|k| k.as_str()).collect();
+    let first = [
+        "steps",
+        "step_cost_us",
+        "peak_heave_m",
+        "peak_pitch_rad",
+        "settle_time_s",
+        "lift_off",
+        "min_speed_kmh",
+    ];
+    assert_eq!(&keys[..first.len()], &first);
+    assert_eq!(v["steps"], 1000);
+    assert!(v["step_cost_us"].as_f64().unwrap() > 0.0);
+    assert!(
+        v["peak_heave_m"].as_f64().unwrap() > 0.1,
+        "the log throws the car"
+    );
+    let lift = v["lift_off"].as_array().unwrap();
+    assert!(!lift.is_empty());
+    for l in lift {
+        let keys: Vec<&str> = l.as_object().unwrap().keys().map(|k| k.as_str()).collect();
+        assert_eq!(keys, ["wheel", "start_s", "end_s", "max_gap_m"]);
+        assert!(["front", "rear"].contains(&l["wheel"].as_str().unwrap()));
+    }
+    assert!((v["min_speed_kmh"].as_f64().unwrap() - 20.0).abs() < 0.01);
+}
+
+#[test]
+fn csv_has_units_in_the_header_and_one_row_per_sample() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("run.csv");
+    let scene = scene_path("free-vibration.toml");
+    let out = halfcar(&[
+        "run",
+        scene.to_str().unwrap(),
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap();
+    assert_eq!(
+        header,
+        "t_s,heave_m,pitch_rad,heave_velocity_m_s,pitch_velocity_rad_s,\
+         front_x_m,front_rise_m,front_deflection_m,front_force_n,front_contact,front_normal_force_n,\
+         rear_x_m,rear_rise_m,rear_deflection_m,rear_force_n,rear_contact,rear_normal_force_n,\
+         forward_speed_m_s"
+    );
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), 3001, "t = 0 .. 3 s at 1 ms");
+    assert!(rows[0].starts_with("0,0.02"), "{}", rows[0]);
+}
+
+#[test]
+fn divergence_exits_3_and_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("diverge.toml");
+    let text = SHORT_LOG.replace(
+        "[[obstacle]]",
+        "[initial]\nheave_velocity_m_s = 1.0e6\n[[obstacle]]",
+    );
+    std::fs::write(&scene, text).unwrap();
+    let csv = dir.path().join("out.csv");
+    let out = halfcar(&[
+        "run",
+        scene.to_str().unwrap(),
+        "--csv",
+        csv.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(out.status.code(), Some(3));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("diverged at t = "), "{err}");
+    assert!(err.contains("wheel") || err.contains("chassis"), "{err}");
+    assert!(out.stdout.is_empty());
+    assert!(!csv.exists());
+    assert_eq!(
+        std::fs::read_dir(dir.path()).unwrap().count(),
+        1,
+        "only the scene file"
+    );
+}
+
+#[test]
+fn bad_scene_exits_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("bad.toml");
+    std::fs::write(
+        &scene,
+        SHORT_LOG.replace("mass_kg = 103.5", "mass_kg = -1.0"),
+    )
+    .unwrap();
+    let out = halfcar(&["run", scene.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("vehicle.mass_kg"));
+    let missing = halfcar(&["run", "/nonexistent/scene.toml"]);
+    assert_eq!(missing.status.code(), Some(2));
+}
