@@ -25,8 +25,13 @@
 //!   golden-section search to ~1e-12 of r (smooth maxima: bumps, ramps, washboard crests).
 //!
 //! A log is not a height function where a small wheel meets its lower half, so it is handled
-//! by its exact circle distance: the centre is r + R from the log's centre,
+//! by its exact circle distance: while the wheel touches it (|x − c| < 2·sqrt(rR), where a
+//! wheel on the ground would overlap it) the centre is r + R from the log's centre,
 //! E = R + sqrt((r + R)² − (x − c)²) − r, and the road is the higher of the two supports.
+//! For r ≥ R this starts from 0 with a kink. A wheel smaller than the log (r < R) meets it
+//! below its equator, which is a wall to a wheel moving forward: the rise jumps by 2(R − r)
+//! at first touch. (With a log lying on another obstacle the ground clearance rule is the
+//! flat-ground one; the higher support is still taken.)
 //!
 //! The slope dE/dx comes from the same maximizer (envelope theorem): for a support point u,
 //! dE/dx = −(x − u)/sqrt(r² − (x − u)²), and for the log −(x − c)/sqrt((r + R)² − (x − c)²).
@@ -131,7 +136,9 @@ impl Envelope {
         for &(c, big_r) in &self.circles {
             let reach = self.radius_m + big_r;
             let dx = s_m - c;
-            if dx.abs() <= reach {
+            // The wheel on the ground clears the log while |dx| ≥ 2·sqrt(rR); inside, its
+            // centre is on the upper arc of radius r + R (for r < R it jumps there: a wall).
+            if dx * dx < 4.0 * self.radius_m * big_r {
                 let root = (reach * reach - dx * dx).sqrt();
                 let rise = big_r + root - self.radius_m;
                 if rise > best.rise_m {
