@@ -1,0 +1,200 @@
+//! `halfcar linear` and `halfcar frf` end to end: JSON keys and order, CSV headers and
+//! contents, exit codes (0 ok, 1 output failure, 2 bad input).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn halfcar(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_halfcar"))
+        .args(args)
+        .output()
+        .expect("run halfcar")
+}
+
+fn paper() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/baja-paper.toml")
+}
+
+fn json_of(out: &Output) -> serde_json::Value {
+    assert!(
+        out.status.success(),
+        "exit {:?}: {}",
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("stdout is JSON")
+}
+
+/// Keys of a JSON object, in the order printed.
+fn keys_in_order(stdout: &[u8]) -> Vec<String> {
+    // serde_json's Value (preserve_order) keeps the printed order.
+    let v: serde_json::Value = serde_json::from_slice(stdout).unwrap();
+    v.as_object().unwrap().keys().cloned().collect()
+}
+
+#[test]
+fn linear_json_has_the_interface_keys_first_and_in_order() {
+    let out = halfcar(&["linear", paper().to_str().unwrap(), "--json"]);
+    let v = json_of(&out);
+    let keys = keys_in_order(&out.stdout);
+    assert_eq!(
+        &keys[..5],
+        [
+            "peak_heave_m",
+            "peak_pitch_rad",
+            "settle_time_s",
+            "steps",
+            "solve_us"
+        ]
+    );
+    // Values: the paper's pulse at 1 ms; references in tests/linear_response.rs
+    // (DOP853 at rtol 1e-12: 0.066597 m, −0.109070 rad, 0.7097 s), within the 1 % acceptance.
+    let close = |k: &str, expected: f64| {
+        let got = v[k].as_f64().unwrap();
+        assert!(((got - expected) / expected).abs() < 0.01, "{k}: {got}");
+    };
+    close("peak_heave_m", 0.066597);
+    close("peak_pitch_rad", -0.109070);
+    close("settle_time_s", 0.709704);
+    assert_eq!(v["steps"], 4000);
+    assert!(v["solve_us"].as_f64().unwrap() > 0.0);
+    assert_eq!(v["rear_input_onset_s"], 0.78);
+}
+
+#[test]
+fn linear_csv_has_unit_named_columns_and_every_step() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("paper.csv");
+    let out = halfcar(&[
+        "linear",
+        paper().to_str().unwrap(),
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "t_s,heave_m,pitch_rad,heave_velocity_m_s,pitch_velocity_rad_s,\
+         heave_acceleration_m_s2,pitch_acceleration_rad_s2,front_input_m,rear_input_m,\
+         front_deflection_m,rear_deflection_m,front_force_n,rear_force_n,seat_acceleration_m_s2"
+    );
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 4001);
+    assert_eq!(rows[4000][0], 4.0);
+    // The CSV's peak heave is the JSON's: the same solve.
+    let peak = rows.iter().map(|r| r[1]).fold(0.0f64, f64::max);
+    assert!((peak - 0.066597).abs() / 0.066597 < 0.01);
+    // Nothing but the file was left in the directory (atomic write, temp renamed).
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+}
+
+#[test]
+fn frf_csv_and_json() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("frf.csv");
+    let out = halfcar(&[
+        "frf",
+        paper().to_str().unwrap(),
+        "--csv",
+        csv.to_str().unwrap(),
+        "--json",
+        "--points",
+        "50",
+        "--min-hz",
+        "0.5",
+        "--max-hz",
+        "20",
+    ]);
+    let v = json_of(&out);
+    assert_eq!(v["points"], 50);
+    // Wheelbase delay at 20 km/h: 1.338 m / 5.556 m/s.
+    assert!((v["delay_s"].as_f64().unwrap() - 1.338 / (20.0 / 3.6)).abs() < 1e-12);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "frequency_hz,heave_gain_m_per_m,heave_phase_deg,pitch_gain_rad_per_m,\
+         pitch_phase_deg,seat_acceleration_gain_m_s2_per_m,seat_acceleration_phase_deg"
+    );
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 50);
+    assert!((rows[0][0] - 0.5).abs() < 1e-12 && rows[49][0] == 20.0);
+    // Log spacing: constant ratio.
+    let r0 = rows[1][0] / rows[0][0];
+    assert!((rows[30][0] / rows[29][0] - r0).abs() < 1e-12);
+    // Default range 0.1–30 Hz, 200 points.
+    let v = json_of(&halfcar(&["frf", paper().to_str().unwrap(), "--json"]));
+    assert_eq!(v["points"], 200);
+    assert_eq!(v["min_hz"], 0.1);
+    assert_eq!(v["max_hz"], 30.0);
+}
+
+#[test]
+fn exit_codes() {
+    let p = paper();
+    let scene = p.to_str().unwrap();
+    let code = |args: &[&str]| halfcar(args).status.code();
+    // Bad input: 2.
+    assert_eq!(code(&["linear", "/nonexistent/scene.toml"]), Some(2));
+    assert_eq!(code(&["linear", scene, "--bogus"]), Some(2));
+    assert_eq!(code(&["frf", scene, "--points", "1"]), Some(2));
+    assert_eq!(code(&["frf", scene, "--min-hz", "0"]), Some(2));
+    assert_eq!(
+        code(&["frf", scene, "--min-hz", "5", "--max-hz", "1"]),
+        Some(2)
+    );
+    assert_eq!(code(&["frf", scene, "--max-hz", "nan"]), Some(2));
+    assert_eq!(code(&["frf", scene, "--points", "many"]), Some(2));
+    // Zero speed: the wheelbase delay is undefined; a usage error, not a crash.
+    let dir = tempfile::tempdir().unwrap();
+    let still = dir.path().join("still.toml");
+    let text = std::fs::read_to_string(&p)
+        .unwrap()
+        .replace("speed_kmh = 20.0", "speed_kmh = 0.0");
+    std::fs::write(&still, text).unwrap();
+    let out = halfcar(&["frf", still.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("speed"));
+    // The linear response at zero speed is fine (the pulse is prescribed in time).
+    assert_eq!(
+        code(&["linear", still.to_str().unwrap(), "--json"]),
+        Some(0)
+    );
+    // Output failure: 1, and nothing is left behind.
+    let bad = dir.path().join("no/such/dir/out.csv");
+    assert_eq!(
+        code(&["linear", scene, "--csv", bad.to_str().unwrap()]),
+        Some(1)
+    );
+    assert_eq!(
+        code(&["frf", scene, "--csv", bad.to_str().unwrap()]),
+        Some(1)
+    );
+    // Success: 0, with and without JSON.
+    assert_eq!(code(&["linear", scene]), Some(0));
+    assert_eq!(code(&["frf", scene]), Some(0));
+}
+
+#[test]
+fn log_scene_runs_and_reports_the_rear_onset_from_the_envelope() {
+    let log = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/baja-log.toml");
+    let v = json_of(&halfcar(&["linear", log.to_str().unwrap(), "--json"]));
+    // Rear wheel (r = 0.29) touches the 40 cm log (R = 0.2, near side at 2 m) at
+    // s = 2.2 − 2·sqrt(0.29·0.2) from its start at −1.338 m, at 20 km/h.
+    let expected = (2.2 - 2.0 * (0.29f64 * 0.2).sqrt() + 1.338) / (20.0 / 3.6);
+    assert!((v["rear_input_onset_s"].as_f64().unwrap() - expected).abs() < 1e-9);
+    assert_eq!(v["steps"], 3000);
+    // The front wheel centre rises 2R = 0.4 m over the log: the body moves a lot (the
+    // linear model is far outside its validity here, see DESIGN.md) but finitely.
+    assert!(v["peak_heave_m"].as_f64().unwrap().abs() > 0.05);
+}
