@@ -85,11 +85,13 @@ fn rao_example_5_3_automobile() {
     let m = modes(&v);
     assert!(rel(m[0].omega_rad_s, 5.8593) < 1e-4, "{}", m[0].omega_rad_s);
     assert!(rel(m[1].omega_rad_s, 9.4341) < 1e-4, "{}", m[1].omega_rad_s);
-    // The stiffer, longer rear makes the low mode's centre lie ahead of the front axle
-    // (bounce) and the high mode's just behind the CG (pitch).
-    assert!(rel(m[0].node_x_m, 2.6461) < 1e-3, "{}", m[0].node_x_m);
+    // Rao measures θ the other way, so his ratios carry the other sign. In our axes the
+    // rear's larger moment stiffness (k_r·l_r > k_f·l_f) puts the low mode's centre behind
+    // the rear axle (bounce, the soft front moving most) and the high mode's just ahead of
+    // the CG (pitch).
+    assert!(rel(m[0].node_x_m, -2.6461) < 1e-3, "{}", m[0].node_x_m);
     assert_eq!(m[0].kind, ModeKind::Bounce);
-    assert!(rel(m[1].node_x_m, -0.3061) < 1e-3, "{}", m[1].node_x_m);
+    assert!(rel(m[1].node_x_m, 0.3061) < 1e-3, "{}", m[1].node_x_m);
     assert_eq!(m[1].kind, ModeKind::Pitch);
     // Undamped: the damped mode is the undamped one.
     assert!(m[0].damping_ratio.abs() < 1e-12);

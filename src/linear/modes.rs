@@ -103,13 +103,16 @@ pub fn damped_modes(m: &Matrices) -> Vec<DampedMode> {
             let q = |i: usize, j: usize| {
                 lam * lam * m.mass[(i, j)] + lam * m.damping[(i, j)] + m.stiffness[(i, j)]
             };
-            // Null vector of the 2×2 quadratic pencil: (−Q01, Q00) or (Q11, −Q10).
-            let (a, b) = (q(0, 0), q(0, 1));
-            let shape = if a.norm() + b.norm() > 1e-12 {
-                Vector2::new(-b, a)
+            // Null vector of the singular 2×2 pencil Q(λ) = λ²M + λC + K, from its row of
+            // larger norm (a, b): (−b, a). The other row is (numerically) parallel to it.
+            let row0 = (q(0, 0), q(0, 1));
+            let row1 = (q(1, 0), q(1, 1));
+            let (a, b) = if row0.0.norm() + row0.1.norm() >= row1.0.norm() + row1.1.norm() {
+                row0
             } else {
-                Vector2::new(q(1, 1), -q(1, 0))
+                row1
             };
+            let shape = Vector2::new(-b, a);
             DampedMode {
                 eigenvalue: lam,
                 shape,

@@ -18,11 +18,9 @@ impl fmt::Display for LoadError {
     }
 }
 
-impl std::error::Error for LoadError {
-    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
-        Some(&self.error)
-    }
-}
+/// The message already includes the inner error, so no `source` is reported: error chains
+/// print it once.
+impl std::error::Error for LoadError {}
 
 /// What is wrong with a scene.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

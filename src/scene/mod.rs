@@ -182,7 +182,10 @@ impl Scene {
             path: path.to_path_buf(),
             error,
         };
-        if text.trim().is_empty() {
+        let only_comments = text
+            .lines()
+            .all(|l| l.trim().is_empty() || l.trim_start().starts_with('#'));
+        if only_comments {
             return Err(wrap(SceneError::Empty));
         }
         let raw: file::SceneFile =
