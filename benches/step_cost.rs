@@ -1,1 +1,68 @@
-fn main(){}
+//! Step cost of the engine model: the 40 cm log scene (scenes/baja-log.toml) at 1, 2, 4 and
+//! 8 solver iterations, and ball against cylinder wheels. One criterion iteration is one
+//! `Simulation::step` (world step plus probes); the world is rebuilt, untimed, when a run
+//! ends. Compare with benches/peers/mujoco_step.py in the same session.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use halfcar::engine::Simulation;
+use halfcar::scene::{Scene, WheelShape};
+use std::time::{Duration, Instant};
+
+fn log_scene() -> Scene {
+    Scene::load(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/baja-log.toml"))
+        .expect("scenes/baja-log.toml loads")
+}
+
+/// Times `iters` steps of fresh simulations of `scene`.
+fn time_steps(scene: &Scene, iters: u64) -> Duration {
+    let mut total = Duration::ZERO;
+    let mut left = iters;
+    while left > 0 {
+        let mut sim = Simulation::new(scene).expect("the scene builds");
+        let n = (sim.steps() as u64).min(left);
+        let t0 = Instant::now();
+        for _ in 0..n {
+            std::hint::black_box(sim.step().expect("the log run does not diverge"));
+        }
+        total += t0.elapsed();
+        left -= n;
+    }
+    total
+}
+
+fn solver_iterations(c: &mut Criterion) {
+    let mut group = c.benchmark_group("log_step");
+    for iterations in [1, 2, 4, 8] {
+        let mut scene = log_scene();
+        scene.engine.solver_iterations = iterations;
+        group.bench_function(format!("iterations_{iterations}"), |b| {
+            b.iter_custom(|iters| time_steps(&scene, iters))
+        });
+    }
+    group.finish();
+}
+
+fn wheel_shapes(c: &mut Criterion) {
+    let mut group = c.benchmark_group("log_step_wheel");
+    for (name, shape) in [
+        ("ball", WheelShape::Ball),
+        ("cylinder", WheelShape::Cylinder),
+    ] {
+        let mut scene = log_scene();
+        scene.engine.wheel_shape = shape;
+        scene.engine.solver_iterations = 1;
+        group.bench_function(format!("{name}_1_iteration"), |b| {
+            b.iter_custom(|iters| time_steps(&scene, iters))
+        });
+    }
+    group.finish();
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default()
+        .warm_up_time(Duration::from_secs(1))
+        .measurement_time(Duration::from_secs(3));
+    targets = solver_iterations, wheel_shapes
+}
+criterion_main!(benches);
