@@ -346,12 +346,12 @@ fn frf_agrees_with_time_response_in_steady_state() {
     };
     let r = simulate(&v, &inputs, &InitialState::default(), dt).unwrap();
     let h = frf(&v, delay, &[f]).points[0];
-    // After 20 s transients are gone (e^{-4.6·15} at t ≥ 15 s).
+    // From 15 s on the transients are gone (decayed by e^{-4.6·15}).
     let mut worst = 0.0f64;
-    for k in 15000..n {
-        let expected = (h.heave * Complex::from_polar(1.0, w * t[k])).im;
+    for (k, &tk) in t.iter().enumerate().skip(15000) {
+        let expected = (h.heave * Complex::from_polar(1.0, w * tk)).im;
         worst = worst.max((r.heave_m[k] - expected).abs());
-        let expected_seat = (h.seat_acceleration * Complex::from_polar(1.0, w * t[k])).im;
+        let expected_seat = (h.seat_acceleration * Complex::from_polar(1.0, w * tk)).im;
         worst = worst.max((r.seat_acceleration_m_s2[k] - expected_seat).abs() / (w * w));
     }
     assert!(worst < 1e-4 * h.heave.norm(), "worst {worst}");

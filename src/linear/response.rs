@@ -30,7 +30,7 @@ use crate::road::envelope::Envelope;
 use crate::road::Shape;
 use crate::scene::{InitialState, Obstacle, Scene};
 use crate::vehicle::{AxleId, Vehicle};
-use nalgebra::{Matrix2, Matrix4, Matrix4x2, SMatrix, Vector2, Vector4};
+use nalgebra::{Matrix2, Matrix4, Matrix4x2, SMatrix};
 
 /// Road inputs at the wheel centres, sampled at t_k = k·dt, k = 0..=steps.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -291,23 +291,38 @@ pub fn simulate(
     let d = Discretization::new(vehicle, timestep_s);
     let (uf, ur) = (&inputs.front_m, &inputs.rear_m);
 
-    // Pass 1: the state recurrence (the only sequential part).
-    let mut z_all: Vec<Vector4<f64>> = Vec::with_capacity(n);
-    let u0 = Vector2::new(uf[0], ur[0]);
-    let q0 = Vector2::new(initial.heave_m, initial.pitch_rad);
-    let p0 = Vector2::new(initial.heave_velocity_m_s, initial.pitch_velocity_rad_s)
-        - d.rate_feedthrough * u0;
-    let mut z = Vector4::new(q0[0], q0[1], p0[0], p0[1]);
-    z_all.push(z);
-    let mut u = u0;
+    let (rf, rr) = (&inputs.front_rate_m_s, &inputs.rear_rate_m_s);
+
+    // Pass 1: the state recurrence z_{k+1} = Φ z_k + G₀u_k + G₁u_{k+1}, the only sequential
+    // part; written with plain scalars so that the input terms (independent of z) overlap
+    // with the Φ·z chain.
+    let mut y = vec![0.0; n];
+    let mut th = vec![0.0; n];
+    let mut py = vec![0.0; n];
+    let mut pth = vec![0.0; n];
+    let f = d.rate_feedthrough;
+    let z0 = [
+        initial.heave_m,
+        initial.pitch_rad,
+        initial.heave_velocity_m_s - (f[(0, 0)] * uf[0] + f[(0, 1)] * ur[0]),
+        initial.pitch_velocity_rad_s - (f[(1, 0)] * uf[0] + f[(1, 1)] * ur[0]),
+    ];
+    let phi: [[f64; 4]; 4] = std::array::from_fn(|i| std::array::from_fn(|j| d.phi[(i, j)]));
+    let g0: [[f64; 2]; 4] = std::array::from_fn(|i| [d.g0[(i, 0)], d.g0[(i, 1)]]);
+    let g1: [[f64; 2]; 4] = std::array::from_fn(|i| [d.g1[(i, 0)], d.g1[(i, 1)]]);
+    let mut z = z0;
+    (y[0], th[0], py[0], pth[0]) = (z[0], z[1], z[2], z[3]);
     for k in 1..n {
-        let next = Vector2::new(uf[k], ur[k]);
-        z = d.phi * z + d.g0 * u + d.g1 * next;
-        u = next;
-        z_all.push(z);
+        let (a0, a1, b0, b1) = (uf[k - 1], ur[k - 1], uf[k], ur[k]);
+        let w: [f64; 4] =
+            std::array::from_fn(|i| g0[i][0] * a0 + g0[i][1] * a1 + g1[i][0] * b0 + g1[i][1] * b1);
+        z = std::array::from_fn(|i| {
+            (phi[i][0] * z[0] + phi[i][1] * z[1]) + (phi[i][2] * z[2] + phi[i][3] * z[3]) + w[i]
+        });
+        (y[k], th[k], py[k], pth[k]) = (z[0], z[1], z[2], z[3]);
     }
 
-    // Pass 2: outputs, independent per sample.
+    // Pass 2: outputs, independent per sample (vectorizable).
     let m = Matrices::new(vehicle);
     let minv = m.mass_inverse();
     let lf = vehicle.axle_x_m(AxleId::Front);
@@ -322,55 +337,45 @@ pub fn simulate(
     );
     let seat = vehicle.seat_x_m;
     let (m_inv, j_inv) = (minv[(0, 0)], minv[(1, 1)]);
-    let f = d.rate_feedthrough;
-    let mut out = LinearResponse {
+    let col = || Vec::<f64>::with_capacity(n);
+    let (mut yd, mut thd, mut ydd, mut thdd) = (col(), col(), col(), col());
+    let (mut df, mut dr, mut ff, mut fr, mut seat_a) = (col(), col(), col(), col(), col());
+    for k in 0..n {
+        let (uf_k, ur_k) = (uf[k], ur[k]);
+        let v_y = py[k] + f[(0, 0)] * uf_k + f[(0, 1)] * ur_k;
+        let v_th = pth[k] + f[(1, 0)] * uf_k + f[(1, 1)] * ur_k;
+        let d_f = uf_k - (y[k] + lf * th[k]);
+        let d_r = ur_k - (y[k] + lr * th[k]);
+        let f_f = kf * d_f + cf * (rf[k] - (v_y + lf * v_th));
+        let f_r = kr * d_r + cr * (rr[k] - (v_y + lr * v_th));
+        let a_y = m_inv * (f_f + f_r);
+        let a_th = j_inv * (lf * f_f + lr * f_r);
+        yd.push(v_y);
+        thd.push(v_th);
+        ydd.push(a_y);
+        thdd.push(a_th);
+        df.push(d_f);
+        dr.push(d_r);
+        ff.push(f_f);
+        fr.push(f_r);
+        seat_a.push(a_y + seat * a_th);
+    }
+    let out = LinearResponse {
         t_s: inputs.t_s.clone(),
+        heave_m: y,
+        pitch_rad: th,
+        heave_velocity_m_s: yd,
+        pitch_velocity_rad_s: thd,
+        heave_acceleration_m_s2: ydd,
+        pitch_acceleration_rad_s2: thdd,
         front_input_m: uf.clone(),
         rear_input_m: ur.clone(),
-        ..Default::default()
+        front_deflection_m: df,
+        rear_deflection_m: dr,
+        front_force_n: ff,
+        rear_force_n: fr,
+        seat_acceleration_m_s2: seat_a,
     };
-    let cols = [
-        &mut out.heave_m,
-        &mut out.pitch_rad,
-        &mut out.heave_velocity_m_s,
-        &mut out.pitch_velocity_rad_s,
-        &mut out.heave_acceleration_m_s2,
-        &mut out.pitch_acceleration_rad_s2,
-        &mut out.front_deflection_m,
-        &mut out.rear_deflection_m,
-        &mut out.front_force_n,
-        &mut out.rear_force_n,
-        &mut out.seat_acceleration_m_s2,
-    ];
-    for c in cols {
-        c.reserve_exact(n);
-    }
-    for (k, z) in z_all.iter().enumerate() {
-        let (y, th) = (z[0], z[1]);
-        let (uf_k, ur_k) = (uf[k], ur[k]);
-        let (vf_k, vr_k) = (inputs.front_rate_m_s[k], inputs.rear_rate_m_s[k]);
-        let yd = z[2] + f[(0, 0)] * uf_k + f[(0, 1)] * ur_k;
-        let thd = z[3] + f[(1, 0)] * uf_k + f[(1, 1)] * ur_k;
-        let df = uf_k - (y + lf * th);
-        let dr = ur_k - (y + lr * th);
-        let dfd = vf_k - (yd + lf * thd);
-        let drd = vr_k - (yd + lr * thd);
-        let ff = kf * df + cf * dfd;
-        let fr = kr * dr + cr * drd;
-        let ydd = m_inv * (ff + fr);
-        let thdd = j_inv * (lf * ff + lr * fr);
-        out.heave_m.push(y);
-        out.pitch_rad.push(th);
-        out.heave_velocity_m_s.push(yd);
-        out.pitch_velocity_rad_s.push(thd);
-        out.heave_acceleration_m_s2.push(ydd);
-        out.pitch_acceleration_rad_s2.push(thdd);
-        out.front_deflection_m.push(df);
-        out.rear_deflection_m.push(dr);
-        out.front_force_n.push(ff);
-        out.rear_force_n.push(fr);
-        out.seat_acceleration_m_s2.push(ydd + seat * thdd);
-    }
     Ok(out)
 }
 
