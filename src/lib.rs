@@ -26,12 +26,14 @@
 //! - [`linear`]: the analytic model;
 //! - [`engine`]: the Rapier model;
 //! - [`criteria`]: design checks with their sources;
-//! - [`output`]: atomic file output and CSV tables.
+//! - [`output`]: atomic file output and CSV tables;
+//! - [`record`]: MCAP recordings of engine runs for Foxglove.
 
 pub mod criteria;
 pub mod engine;
 pub mod linear;
 pub mod output;
+pub mod record;
 pub mod road;
 pub mod scene;
 pub mod vehicle;

@@ -1,4 +1,5 @@
-//! `halfcar run SCENE [--csv FILE] [--json]`: the scene in the Rapier engine.
+//! `halfcar run SCENE [--csv FILE] [--json] [--record FILE.mcap [--record-hz HZ]]`:
+//! the scene in the Rapier engine.
 
 use super::print_json;
 use halfcar::engine::{self, EngineRun};
@@ -17,6 +18,21 @@ pub struct Args {
     /// Print the summary as JSON on stdout instead of text.
     #[arg(long)]
     pub json: bool,
+    /// Record the run to an MCAP file for Foxglove, atomically (see `halfcar::record`).
+    #[arg(long, value_name = "FILE.mcap")]
+    pub record: Option<PathBuf>,
+    /// Recording rate, Hz (capped at the physics rate).
+    #[arg(long, value_name = "HZ", default_value_t = halfcar::record::DEFAULT_RATE_HZ,
+          value_parser = positive_hz)]
+    pub record_hz: f64,
+}
+
+/// A finite rate > 0 Hz (clap rejects anything else with exit code 2).
+fn positive_hz(text: &str) -> Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(hz) if hz.is_finite() && hz > 0.0 => Ok(hz),
+        _ => Err(format!("expected a rate > 0 Hz, got {text:?}")),
+    }
 }
 
 /// The `--json` summary. Key order is an interface: the first seven keys come first, always.
@@ -50,7 +66,20 @@ pub fn summary(run: &EngineRun) -> Value {
 
 pub fn run(args: Args) -> anyhow::Result<()> {
     let scene = Scene::load(&args.scene)?;
-    let run = engine::run(&scene)?;
+    let run = match &args.record {
+        Some(path) => {
+            let options = halfcar::record::RecordOptions {
+                rate_hz: args.record_hz,
+                scene_text: std::fs::read_to_string(&args.scene).ok(),
+                command: "run".into(),
+            };
+            let mut rec = halfcar::record::RecordFile::create(path, &scene, &options)?;
+            let run = engine::run_observed(&scene, &mut |s| rec.observe(s, None))?;
+            rec.commit()?;
+            run
+        }
+        None => engine::run(&scene)?,
+    };
     if let Some(path) = &args.csv {
         run.to_table().save_csv(path)?;
     }

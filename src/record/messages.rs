@@ -1,0 +1,442 @@
+//! The messages of a recording, JSON-encoded, and their JSON schemas.
+//!
+//! Foxglove recognises its well-known schemas by name (`foxglove.FrameTransform`,
+//! `foxglove.SceneUpdate`) whatever the encoding; with the `json` message encoding, times are
+//! `{sec, nsec}` objects. The schemas written here describe the fields this recorder writes,
+//! with Foxglove's field names and meanings; `halfcar.Signals` is this crate's own.
+
+use super::axes::{Pose, Quat, Vec3};
+use serde::Serialize;
+use serde_json::{json, Value};
+
+/// A time or duration, Foxglove `{sec, nsec}`.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct Time {
+    /// Whole seconds.
+    pub sec: u32,
+    /// Nanoseconds, 0..1e9.
+    pub nsec: u32,
+}
+
+impl Time {
+    /// A time from nanoseconds.
+    pub fn from_ns(ns: u64) -> Time {
+        Time {
+            sec: (ns / 1_000_000_000) as u32,
+            nsec: (ns % 1_000_000_000) as u32,
+        }
+    }
+}
+
+/// `foxglove.FrameTransform`.
+#[derive(Debug, Clone, Serialize)]
+pub struct FrameTransform {
+    /// Simulation time.
+    pub timestamp: Time,
+    /// Parent frame name.
+    pub parent_frame_id: &'static str,
+    /// Child frame name.
+    pub child_frame_id: &'static str,
+    /// Child origin in the parent frame, m.
+    pub translation: Vec3,
+    /// Child orientation in the parent frame.
+    pub rotation: Quat,
+}
+
+/// `foxglove.Color`, components in 0..1.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Color {
+    /// Red.
+    pub r: f64,
+    /// Green.
+    pub g: f64,
+    /// Blue.
+    pub b: f64,
+    /// Opacity.
+    pub a: f64,
+}
+
+/// `foxglove.CubePrimitive`.
+#[derive(Debug, Clone, Serialize)]
+pub struct Cube {
+    /// Centre and orientation.
+    pub pose: Pose,
+    /// Full size along each local axis, m.
+    pub size: Vec3,
+    /// Colour.
+    pub color: Color,
+}
+
+/// `foxglove.CylinderPrimitive` (axis along its local z).
+#[derive(Debug, Clone, Serialize)]
+pub struct Cylinder {
+    /// Centre and orientation.
+    pub pose: Pose,
+    /// Diameters (x, y) and length (z), m.
+    pub size: Vec3,
+    /// Bottom face scale (1 = a cylinder).
+    pub bottom_scale: f64,
+    /// Top face scale (1 = a cylinder).
+    pub top_scale: f64,
+    /// Colour.
+    pub color: Color,
+}
+
+/// `foxglove.TriangleListPrimitive`: every three points make a triangle.
+#[derive(Debug, Clone, Serialize)]
+pub struct TriangleList {
+    /// Origin and orientation of the points' frame.
+    pub pose: Pose,
+    /// Vertices, m.
+    pub points: Vec<Vec3>,
+    /// Colour of every triangle.
+    pub color: Color,
+    /// Per-vertex colours (unused: empty).
+    pub colors: Vec<Color>,
+    /// Indices into `points` (empty: the points in order).
+    pub indices: Vec<u32>,
+}
+
+/// `foxglove.KeyValuePair`.
+#[derive(Debug, Clone, Serialize)]
+pub struct KeyValue {
+    /// Key.
+    pub key: String,
+    /// Value.
+    pub value: String,
+}
+
+/// `foxglove.SceneEntity`, with the primitive lists this recorder uses (the others empty).
+#[derive(Debug, Clone, Serialize)]
+pub struct SceneEntity {
+    /// Time of the entity.
+    pub timestamp: Time,
+    /// Frame the primitives are expressed in.
+    pub frame_id: &'static str,
+    /// Identifier (a later entity with the same id replaces it).
+    pub id: String,
+    /// Zero: shown until replaced.
+    pub lifetime: Time,
+    /// Whether the entity follows `frame_id` as that frame moves.
+    pub frame_locked: bool,
+    /// Free key–value notes.
+    pub metadata: Vec<KeyValue>,
+    /// Unused.
+    pub arrows: [(); 0],
+    /// Boxes.
+    pub cubes: Vec<Cube>,
+    /// Unused.
+    pub spheres: [(); 0],
+    /// Cylinders.
+    pub cylinders: Vec<Cylinder>,
+    /// Unused.
+    pub lines: [(); 0],
+    /// Triangle lists.
+    pub triangles: Vec<TriangleList>,
+    /// Unused.
+    pub texts: [(); 0],
+    /// Unused.
+    pub models: [(); 0],
+}
+
+impl SceneEntity {
+    /// An empty entity shown from t = 0 until replaced.
+    pub fn new(frame_id: &'static str, id: &str, frame_locked: bool) -> SceneEntity {
+        SceneEntity {
+            timestamp: Time::default(),
+            frame_id,
+            id: id.to_string(),
+            lifetime: Time::default(),
+            frame_locked,
+            metadata: Vec::new(),
+            arrows: [],
+            cubes: Vec::new(),
+            spheres: [],
+            cylinders: Vec::new(),
+            lines: [],
+            triangles: Vec::new(),
+            texts: [],
+            models: [],
+        }
+    }
+}
+
+/// `foxglove.SceneUpdate`.
+#[derive(Debug, Clone, Serialize)]
+pub struct SceneUpdate {
+    /// Unused (nothing is ever deleted).
+    pub deletions: [(); 0],
+    /// Entities to add or replace.
+    pub entities: Vec<SceneEntity>,
+}
+
+/// One wheel's signals.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct WheelSignals {
+    /// Wheel-centre rise from rest, m.
+    pub rise_m: f64,
+    /// Suspension deflection from equilibrium, m, positive in compression.
+    pub deflection_m: f64,
+    /// Suspension spring-damper force, N (the static load at equilibrium).
+    pub force_n: f64,
+    /// 1 when the wheel touches the road, 0 in the air.
+    pub contact: u8,
+    /// Normal contact force, N.
+    pub normal_force_n: f64,
+}
+
+/// The linear model's prediction at the same time.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct LinearSignals {
+    /// Heave, m.
+    pub heave_m: f64,
+    /// Pitch, rad.
+    pub pitch_rad: f64,
+    /// Engine heave minus linear heave, m.
+    pub heave_difference_m: f64,
+    /// Engine pitch minus linear pitch, rad.
+    pub pitch_difference_rad: f64,
+}
+
+/// `halfcar.Signals`: the plotted values of one recorded sample.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct Signals {
+    /// Simulation time.
+    pub timestamp: Time,
+    /// Simulation time, s.
+    pub t_s: f64,
+    /// Heave from static equilibrium, m, positive up.
+    pub heave_m: f64,
+    /// Pitch from static equilibrium, rad, positive nose up.
+    pub pitch_rad: f64,
+    /// Heave rate, m/s.
+    pub heave_velocity_m_s: f64,
+    /// Pitch rate, rad/s.
+    pub pitch_velocity_rad_s: f64,
+    /// Chassis forward speed, m/s.
+    pub forward_speed_m_s: f64,
+    /// Rear-wheel drive torque, N·m.
+    pub drive_torque_nm: f64,
+    /// Front wheel.
+    pub front: WheelSignals,
+    /// Rear wheel.
+    pub rear: WheelSignals,
+    /// The linear model at the same time (`compare` only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub linear: Option<LinearSignals>,
+}
+
+fn time_schema(description: &str) -> Value {
+    json!({
+        "type": "object",
+        "title": "time",
+        "description": description,
+        "properties": {
+            "sec": {"type": "integer", "minimum": 0},
+            "nsec": {"type": "integer", "minimum": 0, "maximum": 999_999_999}
+        }
+    })
+}
+
+fn numbers_schema(title: &str, description: &str, keys: &[&str]) -> Value {
+    let mut props = serde_json::Map::new();
+    for k in keys {
+        props.insert((*k).into(), json!({"type": "number"}));
+    }
+    json!({"title": title, "description": description, "type": "object", "properties": props})
+}
+
+fn vector3_schema(description: &str) -> Value {
+    numbers_schema("foxglove.Vector3", description, &["x", "y", "z"])
+}
+
+fn quaternion_schema(description: &str) -> Value {
+    numbers_schema("foxglove.Quaternion", description, &["x", "y", "z", "w"])
+}
+
+fn color_schema() -> Value {
+    numbers_schema("foxglove.Color", "RGBA, 0..1", &["r", "g", "b", "a"])
+}
+
+fn pose_schema() -> Value {
+    json!({
+        "title": "foxglove.Pose",
+        "type": "object",
+        "properties": {
+            "position": vector3_schema("Position"),
+            "orientation": quaternion_schema("Orientation")
+        }
+    })
+}
+
+fn array_of(items: Value, description: &str) -> Value {
+    json!({"type": "array", "items": items, "description": description})
+}
+
+/// JSON schema of `foxglove.FrameTransform`.
+pub fn frame_transform_schema() -> Value {
+    json!({
+        "title": "foxglove.FrameTransform",
+        "description": "A transform between two reference frames in 3D space",
+        "type": "object",
+        "properties": {
+            "timestamp": time_schema("Timestamp of transform"),
+            "parent_frame_id": {"type": "string", "description": "Name of the parent frame"},
+            "child_frame_id": {"type": "string", "description": "Name of the child frame"},
+            "translation": vector3_schema("Translation component of the transform"),
+            "rotation": quaternion_schema("Rotation component of the transform")
+        }
+    })
+}
+
+/// JSON schema of `foxglove.SceneUpdate` (the primitive kinds this recorder writes are
+/// described in full; the others are empty arrays).
+pub fn scene_update_schema() -> Value {
+    let cube = json!({
+        "title": "foxglove.CubePrimitive",
+        "type": "object",
+        "properties": {
+            "pose": pose_schema(),
+            "size": vector3_schema("Size of the cube along each axis"),
+            "color": color_schema()
+        }
+    });
+    let cylinder = json!({
+        "title": "foxglove.CylinderPrimitive",
+        "type": "object",
+        "properties": {
+            "pose": pose_schema(),
+            "size": vector3_schema("Size of the cylinder's bounding box"),
+            "bottom_scale": {"type": "number"},
+            "top_scale": {"type": "number"},
+            "color": color_schema()
+        }
+    });
+    let triangles = json!({
+        "title": "foxglove.TriangleListPrimitive",
+        "type": "object",
+        "properties": {
+            "pose": pose_schema(),
+            "points": array_of(vector3_schema("Vertex"), "Vertices"),
+            "color": color_schema(),
+            "colors": array_of(color_schema(), "Per-vertex colors"),
+            "indices": array_of(json!({"type": "integer", "minimum": 0}), "Indices into points")
+        }
+    });
+    let key_value = json!({
+        "title": "foxglove.KeyValuePair",
+        "type": "object",
+        "properties": {"key": {"type": "string"}, "value": {"type": "string"}}
+    });
+    let unused = |d: &str| array_of(json!({"type": "object"}), d);
+    let entity = json!({
+        "title": "foxglove.SceneEntity",
+        "type": "object",
+        "properties": {
+            "timestamp": time_schema("Timestamp of the entity"),
+            "frame_id": {"type": "string", "description": "Frame of reference"},
+            "id": {"type": "string", "description": "Identifier for the entity"},
+            "lifetime": {
+                "type": "object",
+                "title": "duration",
+                "description": "Zero: shown until replaced or deleted",
+                "properties": {
+                    "sec": {"type": "integer"},
+                    "nsec": {"type": "integer", "minimum": 0, "maximum": 999_999_999}
+                }
+            },
+            "frame_locked": {"type": "boolean"},
+            "metadata": array_of(key_value, "Key-value pairs"),
+            "arrows": unused("Arrow primitives"),
+            "cubes": array_of(cube, "Cube primitives"),
+            "spheres": unused("Sphere primitives"),
+            "cylinders": array_of(cylinder, "Cylinder primitives"),
+            "lines": unused("Line primitives"),
+            "triangles": array_of(triangles, "Triangle list primitives"),
+            "texts": unused("Text primitives"),
+            "models": unused("Model primitives")
+        }
+    });
+    json!({
+        "title": "foxglove.SceneUpdate",
+        "description": "An update to the entities displayed in a 3D scene",
+        "type": "object",
+        "properties": {
+            "deletions": unused("Scene entities to delete"),
+            "entities": array_of(entity, "Scene entities to add or replace")
+        }
+    })
+}
+
+/// JSON schema of `halfcar.Signals`.
+pub fn signals_schema() -> Value {
+    let wheel = json!({
+        "type": "object",
+        "properties": {
+            "rise_m": {"type": "number", "description": "Wheel-centre rise from rest, m"},
+            "deflection_m": {"type": "number", "description": "Suspension deflection, m, positive in compression"},
+            "force_n": {"type": "number", "description": "Suspension spring-damper force, N"},
+            "contact": {"type": "integer", "minimum": 0, "maximum": 1, "description": "1 on the road, 0 in the air"},
+            "normal_force_n": {"type": "number", "description": "Normal contact force, N"}
+        }
+    });
+    json!({
+        "title": "halfcar.Signals",
+        "description": "Ride signals of the half car at one recorded sample (SI units, halfcar axes: y up, pitch positive nose up)",
+        "type": "object",
+        "properties": {
+            "timestamp": time_schema("Simulation time"),
+            "t_s": {"type": "number", "description": "Simulation time, s"},
+            "heave_m": {"type": "number", "description": "Heave from static equilibrium, m, positive up"},
+            "pitch_rad": {"type": "number", "description": "Pitch from static equilibrium, rad, positive nose up"},
+            "heave_velocity_m_s": {"type": "number"},
+            "pitch_velocity_rad_s": {"type": "number"},
+            "forward_speed_m_s": {"type": "number"},
+            "drive_torque_nm": {"type": "number"},
+            "front": wheel.clone(),
+            "rear": wheel,
+            "linear": {
+                "type": "object",
+                "description": "The linear model at the same time (compare only)",
+                "properties": {
+                    "heave_m": {"type": "number"},
+                    "pitch_rad": {"type": "number"},
+                    "heave_difference_m": {"type": "number", "description": "Engine minus linear"},
+                    "pitch_difference_rad": {"type": "number", "description": "Engine minus linear"}
+                }
+            }
+        },
+        "required": ["timestamp", "t_s", "heave_m", "pitch_rad", "front", "rear"]
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn time_splits_nanoseconds() {
+        assert_eq!(
+            Time::from_ns(3_250_000_001),
+            Time {
+                sec: 3,
+                nsec: 250_000_001
+            }
+        );
+    }
+
+    #[test]
+    fn an_entity_serializes_every_primitive_list() {
+        let v = serde_json::to_value(SceneEntity::new("world", "road", false)).unwrap();
+        let keys: Vec<&str> = v.as_object().unwrap().keys().map(|k| k.as_str()).collect();
+        let schema = scene_update_schema();
+        let props = &schema["properties"]["entities"]["items"]["properties"];
+        let schema_keys: Vec<&str> = props
+            .as_object()
+            .unwrap()
+            .keys()
+            .map(|k| k.as_str())
+            .collect();
+        assert_eq!(keys, schema_keys);
+    }
+}

@@ -1,0 +1,496 @@
+//! Recording runs to MCAP for Foxglove: a streaming observer of the engine's samples.
+//!
+//! A [`Recorder`] writes an MCAP file (chunked, LZ4-compressed, with a summary section:
+//! statistics, chunk indexes and message indexes) as the run goes, so its memory is flat
+//! however long the run. It is an observer: hand it every [`Sample`] (e.g. from
+//! [`crate::engine::run_observed`]) and it keeps those that fall due at its rate.
+//!
+//! ## What a recording holds
+//!
+//! | topic | schema | messages |
+//! |---|---|---|
+//! | `/tf` | `foxglove.FrameTransform` | `world → chassis`, `chassis → front_wheel`, `chassis → rear_wheel`, each recorded sample |
+//! | `/signals` | `halfcar.Signals` | heave, pitch, rates, per wheel rise, deflection, force, contact (0/1), normal force; on `compare` the linear prediction (`linear.heave_m`, …) |
+//! | `/scene/road` | `foxglove.SceneUpdate` | once at t = 0: the engine's road colliders (ground boxes, profile triangles, log cylinders), in `world` |
+//! | `/scene/car` | `foxglove.SceneUpdate` | once at t = 0: the body box and the wheels, frame-locked to their frames |
+//!
+//! plus a metadata record `halfcar` with the scene file's text, the tool's version and the
+//! solver settings. Messages are JSON (`json` encoding, `jsonschema` schemas): Foxglove
+//! recognises its well-known schemas by name in any encoding.
+//!
+//! ## Time and rate
+//!
+//! Log time is the simulation time from 0, in nanoseconds: `round(t_s × 1e9)`, no wall
+//! clock anywhere, so the same scene gives byte-identical files. Recording ticks are at
+//! k / `rate_hz`; the recorder keeps the *first sample at or after each tick* (the one whose
+//! `floor(t_s × rate_hz)` is new) and logs it at its own time, so every recorded value is an
+//! exact engine sample, not an interpolation. The rate cannot exceed the physics rate
+//! (1 / timestep): above it every sample is recorded.
+//!
+//! ## Axes
+//!
+//! Foxglove's 3D view is z-up; the conversion from halfcar's axes lives in one place, the
+//! `axes` module (Foxglove (x, y, z) = halfcar (x, −z, y)). Signals stay in halfcar's axes.
+//!
+//! ## Files
+//!
+//! [`RecordFile`] writes beside the target, as `output::temp_path` names it, and renames it
+//! over the target only on [`RecordFile::commit`]; dropped without a commit (a failed run,
+//! a panic) it removes the temporary file. A killed process leaves at most that dot-named
+//! temporary file, never a file at the target path.
+
+mod axes;
+mod messages;
+mod scene3d;
+
+pub use messages::Time;
+
+use crate::engine::Sample;
+use crate::output::temp_path;
+use crate::scene::{Drive, Scene, WheelShape};
+use mcap::records::{MessageHeader, Metadata};
+use mcap::write::{WriteOptions, Writer};
+use messages::{FrameTransform, LinearSignals, Signals, WheelSignals};
+use std::collections::BTreeMap;
+use std::fs::File;
+use std::io::{BufWriter, Seek, Write};
+use std::path::{Path, PathBuf};
+
+/// Default recording rate, Hz.
+pub const DEFAULT_RATE_HZ: f64 = 100.0;
+/// The fixed frame.
+pub const FRAME_WORLD: &str = "world";
+/// The chassis frame (origin at the CG).
+pub const FRAME_CHASSIS: &str = "chassis";
+/// The wheel frames (origin at the wheel centre), front then rear.
+pub const FRAME_WHEELS: [&str; 2] = ["front_wheel", "rear_wheel"];
+/// Topic of the frame transforms.
+pub const TOPIC_TF: &str = "/tf";
+/// Topic of the plotted signals.
+pub const TOPIC_SIGNALS: &str = "/signals";
+/// Topic of the road's scene update.
+pub const TOPIC_ROAD: &str = "/scene/road";
+/// Topic of the car's scene update.
+pub const TOPIC_CAR: &str = "/scene/car";
+/// Name of the metadata record.
+pub const METADATA_NAME: &str = "halfcar";
+/// Target uncompressed chunk size, bytes.
+const CHUNK_SIZE_BYTES: u64 = 1024 * 1024;
+
+/// A recording could not be written.
+#[derive(Debug, thiserror::Error)]
+pub enum RecordError {
+    /// The file could not be created, written, synced or renamed.
+    #[error("cannot write the recording {path}: {source}")]
+    Io {
+        /// The target path.
+        path: PathBuf,
+        /// The I/O error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// The MCAP writer failed (usually an I/O error underneath).
+    #[error("cannot write the recording: {0}")]
+    Mcap(#[from] mcap::McapError),
+    /// A message could not be encoded as JSON.
+    #[error("cannot encode a recorded message: {0}")]
+    Encode(#[from] serde_json::Error),
+    /// The recording rate is not a positive finite number.
+    #[error("the recording rate must be a finite number > 0 Hz, got {0}")]
+    Rate(f64),
+}
+
+/// The linear model's prediction at a sample's time, recorded beside the engine's values.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinearPoint {
+    /// Heave, m, positive up.
+    pub heave_m: f64,
+    /// Pitch, rad, positive nose up.
+    pub pitch_rad: f64,
+}
+
+/// How to record.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RecordOptions {
+    /// Recording rate, Hz (> 0); capped at the physics rate.
+    pub rate_hz: f64,
+    /// The scene file's text, stored in the metadata record (`scene_toml`).
+    pub scene_text: Option<String>,
+    /// The command that made the recording (`run`, `compare`), stored in the metadata.
+    pub command: String,
+}
+
+impl Default for RecordOptions {
+    fn default() -> Self {
+        RecordOptions {
+            rate_hz: DEFAULT_RATE_HZ,
+            scene_text: None,
+            command: "run".into(),
+        }
+    }
+}
+
+/// What a finished recording holds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RecordStats {
+    /// Samples recorded (each gives one `/signals` message and three `/tf` messages).
+    pub samples: u64,
+    /// Messages on every channel.
+    pub messages: u64,
+    /// Chunks written.
+    pub chunks: u32,
+    /// Log time of the last message, ns.
+    pub end_time_ns: u64,
+}
+
+/// Channel ids.
+#[derive(Debug, Clone, Copy)]
+struct Channels {
+    tf: u16,
+    signals: u16,
+}
+
+/// A streaming MCAP recorder of engine samples into any seekable writer.
+///
+/// Errors while observing are kept (the observer cannot return them), later samples are
+/// ignored, and [`Recorder::finish`] returns the first error.
+pub struct Recorder<W: Write + Seek> {
+    writer: Writer<W>,
+    channels: Channels,
+    rate_hz: f64,
+    last_tick: Option<u64>,
+    sequence: u32,
+    samples: u64,
+    buf: Vec<u8>,
+    error: Option<RecordError>,
+}
+
+/// Log time of a simulation time, ns.
+pub fn log_time_ns(t_s: f64) -> u64 {
+    (t_s.max(0.0) * 1e9).round() as u64
+}
+
+impl<W: Write + Seek> Recorder<W> {
+    /// Starts a recording of `scene` into `w`: writes the header, schemas, channels, the
+    /// metadata record and the static scene (road and car) at log time 0.
+    pub fn new(w: W, scene: &Scene, options: &RecordOptions) -> Result<Recorder<W>, RecordError> {
+        if !(options.rate_hz.is_finite() && options.rate_hz > 0.0) {
+            return Err(RecordError::Rate(options.rate_hz));
+        }
+        let physics_hz = 1.0 / scene.run.timestep_s;
+        let rate_hz = options.rate_hz.min(physics_hz);
+        let opts = WriteOptions::new()
+            .compression(Some(mcap::Compression::Lz4))
+            .chunk_size(Some(CHUNK_SIZE_BYTES))
+            .profile("");
+        let mut writer = opts.create(w)?;
+        // Metadata first, outside any chunk: a metadata record closes the open chunk, and a
+        // chunk holding only schemas and channels would have no message index.
+        writer.write_metadata(&Metadata {
+            name: METADATA_NAME.into(),
+            metadata: metadata(scene, options, rate_hz),
+        })?;
+        let no_meta = BTreeMap::new();
+        let mut schema = |name: &str, value: serde_json::Value| -> Result<u16, RecordError> {
+            let data = serde_json::to_vec(&value)?;
+            Ok(writer.add_schema(name, "jsonschema", &data)?)
+        };
+        let tf_schema = schema(
+            "foxglove.FrameTransform",
+            messages::frame_transform_schema(),
+        )?;
+        let scene_schema = schema("foxglove.SceneUpdate", messages::scene_update_schema())?;
+        let signals_schema = schema("halfcar.Signals", messages::signals_schema())?;
+        let tf = writer.add_channel(tf_schema, TOPIC_TF, "json", &no_meta)?;
+        let signals = writer.add_channel(signals_schema, TOPIC_SIGNALS, "json", &no_meta)?;
+        let road = writer.add_channel(scene_schema, TOPIC_ROAD, "json", &no_meta)?;
+        let car = writer.add_channel(scene_schema, TOPIC_CAR, "json", &no_meta)?;
+        let mut rec = Recorder {
+            writer,
+            channels: Channels { tf, signals },
+            rate_hz,
+            last_tick: None,
+            sequence: 0,
+            samples: 0,
+            buf: Vec::with_capacity(4096),
+            error: None,
+        };
+        rec.write(road, 0, &scene3d::road_update(scene))?;
+        rec.write(car, 0, &scene3d::car_update(scene))?;
+        Ok(rec)
+    }
+
+    /// The effective recording rate, Hz (the requested one capped at the physics rate).
+    pub fn rate_hz(&self) -> f64 {
+        self.rate_hz
+    }
+
+    /// Samples recorded so far.
+    pub fn samples(&self) -> u64 {
+        self.samples
+    }
+
+    /// Whether `sample` falls due at the recording rate (see the module docs); records the
+    /// tick as taken when it does.
+    fn due(&mut self, t_s: f64) -> bool {
+        // 1e-6 of a tick absorbs t = k·dt rounding (e.g. 0.029999… at a 10 ms tick).
+        let tick = (t_s.max(0.0) * self.rate_hz + 1e-6).floor() as u64;
+        if self.last_tick.is_some_and(|last| tick <= last) {
+            return false;
+        }
+        self.last_tick = Some(tick);
+        true
+    }
+
+    /// Offers one engine sample (and, on `compare`, the linear prediction at its time). The
+    /// sample is recorded if it is the first at or after the next recording tick.
+    pub fn observe(&mut self, sample: &Sample, linear: Option<LinearPoint>) {
+        if self.error.is_some() || !self.due(sample.t_s) {
+            return;
+        }
+        if let Err(e) = self.record(sample, linear) {
+            self.error = Some(e);
+        }
+    }
+
+    /// Writes one sample: three transforms and the signals.
+    fn record(&mut self, s: &Sample, linear: Option<LinearPoint>) -> Result<(), RecordError> {
+        let t_ns = log_time_ns(s.t_s);
+        let timestamp = Time::from_ns(t_ns);
+        let tf = self.channels.tf;
+        let chassis = axes::planar_pose(s.chassis_x_m, s.chassis_y_m, s.chassis_pitch_rad);
+        self.write(
+            tf,
+            t_ns,
+            &FrameTransform {
+                timestamp,
+                parent_frame_id: FRAME_WORLD,
+                child_frame_id: FRAME_CHASSIS,
+                translation: chassis.position,
+                rotation: chassis.orientation,
+            },
+        )?;
+        let (sin, cos) = s.chassis_pitch_rad.sin_cos();
+        for (i, w) in s.wheels.iter().enumerate() {
+            // The wheel centre and angle in the chassis frame (halfcar axes), then mapped.
+            let (dx, dy) = (w.x_m - s.chassis_x_m, w.y_m - s.chassis_y_m);
+            let rel = axes::planar_pose(
+                cos * dx + sin * dy,
+                -sin * dx + cos * dy,
+                w.spin_rad - s.chassis_pitch_rad,
+            );
+            self.write(
+                tf,
+                t_ns,
+                &FrameTransform {
+                    timestamp,
+                    parent_frame_id: FRAME_CHASSIS,
+                    child_frame_id: FRAME_WHEELS[i],
+                    translation: rel.position,
+                    rotation: rel.orientation,
+                },
+            )?;
+        }
+        let wheel = |i: usize| {
+            let w = &s.wheels[i];
+            WheelSignals {
+                rise_m: w.rise_m,
+                deflection_m: w.deflection_m,
+                force_n: w.force_n,
+                contact: u8::from(w.in_contact),
+                normal_force_n: w.normal_force_n,
+            }
+        };
+        let signals = Signals {
+            timestamp,
+            t_s: s.t_s,
+            heave_m: s.heave_m,
+            pitch_rad: s.pitch_rad,
+            heave_velocity_m_s: s.heave_velocity_m_s,
+            pitch_velocity_rad_s: s.pitch_velocity_rad_s,
+            forward_speed_m_s: s.forward_speed_m_s,
+            drive_torque_nm: s.drive_torque_nm,
+            front: wheel(0),
+            rear: wheel(1),
+            linear: linear.map(|l| LinearSignals {
+                heave_m: l.heave_m,
+                pitch_rad: l.pitch_rad,
+                heave_difference_m: s.heave_m - l.heave_m,
+                pitch_difference_rad: s.pitch_rad - l.pitch_rad,
+            }),
+        };
+        self.write(self.channels.signals, t_ns, &signals)?;
+        self.samples += 1;
+        Ok(())
+    }
+
+    /// Encodes one message into the reused buffer and writes it.
+    fn write(
+        &mut self,
+        channel_id: u16,
+        log_time_ns: u64,
+        message: &impl serde::Serialize,
+    ) -> Result<(), RecordError> {
+        self.buf.clear();
+        serde_json::to_writer(&mut self.buf, message)?;
+        self.writer.write_to_known_channel(
+            &MessageHeader {
+                channel_id,
+                sequence: self.sequence,
+                log_time: log_time_ns,
+                publish_time: log_time_ns,
+            },
+            &self.buf,
+        )?;
+        self.sequence = self.sequence.wrapping_add(1);
+        Ok(())
+    }
+
+    /// Ends the recording: the first error met while observing, or the summary section
+    /// (statistics, chunk and message indexes) written and the writer handed back.
+    pub fn finish(mut self) -> Result<(W, RecordStats), RecordError> {
+        if let Some(e) = self.error.take() {
+            return Err(e);
+        }
+        let summary = self.writer.finish()?;
+        let stats = summary.stats.as_ref();
+        let out = RecordStats {
+            samples: self.samples,
+            messages: stats.map_or(0, |s| s.message_count),
+            chunks: stats.map_or(0, |s| s.chunk_count),
+            end_time_ns: stats.map_or(0, |s| s.message_end_time),
+        };
+        Ok((self.writer.into_inner(), out))
+    }
+}
+
+/// The metadata record: everything needed to know what made the recording.
+fn metadata(scene: &Scene, options: &RecordOptions, rate_hz: f64) -> BTreeMap<String, String> {
+    let e = &scene.engine;
+    let mut m = BTreeMap::new();
+    let mut put = |k: &str, v: String| {
+        m.insert(k.to_string(), v);
+    };
+    put("halfcar_version", env!("CARGO_PKG_VERSION").to_string());
+    put("command", options.command.clone());
+    put("scene_name", scene.name.clone());
+    put("scene_toml", options.scene_text.clone().unwrap_or_default());
+    put("scene_validated", format!("{scene:#?}"));
+    put("record_hz", rate_hz.to_string());
+    put("timestep_s", scene.run.timestep_s.to_string());
+    put("duration_s", scene.run.duration_s.to_string());
+    put("speed_kmh", scene.run.speed_kmh.to_string());
+    put("engine", "rapier3d 0.36 (f32)".to_string());
+    put("solver_iterations", e.solver_iterations.to_string());
+    put(
+        "contact_natural_frequency_hz",
+        e.contact_natural_frequency_hz.to_string(),
+    );
+    put("contact_damping_ratio", e.contact_damping_ratio.to_string());
+    put("friction", e.friction.to_string());
+    put(
+        "drive",
+        match e.drive {
+            Drive::Rig => "rig",
+            Drive::Torque => "torque",
+        }
+        .to_string(),
+    );
+    put(
+        "wheel_shape",
+        match e.wheel_shape {
+            WheelShape::Ball => "ball",
+            WheelShape::Cylinder => "cylinder",
+        }
+        .to_string(),
+    );
+    put("wheel_width_m", e.wheel_width_m.to_string());
+    put("max_drive_torque_nm", e.max_drive_torque_nm.to_string());
+    put(
+        "axes",
+        "signals in halfcar axes (x forward, y up, pitch about +z nose up); 3D in Foxglove \
+         axes (x forward, y = -halfcar z, z up)"
+            .to_string(),
+    );
+    m
+}
+
+/// A recording to a file, written atomically: into a temporary file beside the target,
+/// renamed over it by [`RecordFile::commit`]. Dropped without a commit, it removes the
+/// temporary file and leaves the target untouched.
+pub struct RecordFile {
+    recorder: Option<Recorder<BufWriter<File>>>,
+    tmp: PathBuf,
+    target: PathBuf,
+}
+
+impl RecordFile {
+    /// Starts recording `scene` for `target` (see [`Recorder::new`]).
+    pub fn create(
+        target: &Path,
+        scene: &Scene,
+        options: &RecordOptions,
+    ) -> Result<RecordFile, RecordError> {
+        let tmp = temp_path(target);
+        let io = |source| RecordError::Io {
+            path: target.to_path_buf(),
+            source,
+        };
+        let file = File::create(&tmp).map_err(io)?;
+        let mut out = RecordFile {
+            recorder: None,
+            tmp,
+            target: target.to_path_buf(),
+        };
+        // On error `out` drops and removes the temporary file.
+        out.recorder = Some(Recorder::new(BufWriter::new(file), scene, options)?);
+        Ok(out)
+    }
+
+    /// The target path.
+    pub fn target(&self) -> &Path {
+        &self.target
+    }
+
+    /// The temporary path being written.
+    pub fn temp_path(&self) -> &Path {
+        &self.tmp
+    }
+
+    /// Offers a sample ([`Recorder::observe`]).
+    pub fn observe(&mut self, sample: &Sample, linear: Option<LinearPoint>) {
+        if let Some(r) = self.recorder.as_mut() {
+            r.observe(sample, linear);
+        }
+    }
+
+    /// Finishes the recording, syncs it and renames it over the target.
+    pub fn commit(mut self) -> Result<RecordStats, RecordError> {
+        let recorder = self
+            .recorder
+            .take()
+            .expect("a RecordFile holds its recorder until commit");
+        let io = |source| RecordError::Io {
+            path: self.target.clone(),
+            source,
+        };
+        let (buffered, stats) = recorder.finish()?;
+        let file = buffered.into_inner().map_err(|e| io(e.into_error()))?;
+        file.sync_all().map_err(io)?;
+        drop(file);
+        std::fs::rename(&self.tmp, &self.target).map_err(io)?;
+        // Renamed: nothing left to remove.
+        self.tmp = PathBuf::new();
+        Ok(stats)
+    }
+}
+
+impl Drop for RecordFile {
+    fn drop(&mut self) {
+        // Drop the writer first (it closes the file), then remove what it wrote.
+        self.recorder = None;
+        if !self.tmp.as_os_str().is_empty() {
+            let _ = std::fs::remove_file(&self.tmp);
+        }
+    }
+}
