@@ -6,6 +6,8 @@
 //! - `simulate`: the solve that `solve_us` reports: discretization (8×8 matrix exponential)
 //!   plus the 4000-step recurrence plus every output column, from given wheel inputs (as lsim
 //!   is given U);
+//! - `simulate_into_reused`: the same into a response whose memory is reused (no
+//!   allocation or page faults: the cost of repeated solves in a sweep);
 //! - `discretize`: the matrix exponential alone;
 //! - `recurrence_only`: the 4000 steps z_{k+1} = Φz_k + G₀u_k + G₁u_{k+1} with nalgebra
 //!   types and no outputs (the arithmetic floor of the method);
@@ -13,7 +15,9 @@
 //! - `respond`: both.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use halfcar::linear::response::{respond, road_inputs, simulate, Discretization};
+use halfcar::linear::response::{
+    respond, road_inputs, simulate, simulate_into, Discretization, LinearResponse,
+};
 use halfcar::Scene;
 use nalgebra::{Vector2, Vector4};
 use std::hint::black_box;
@@ -44,6 +48,19 @@ fn bench(c: &mut Criterion) {
     });
     g.bench_function("discretize", |b| {
         b.iter(|| Discretization::new(black_box(&scene.vehicle), black_box(0.001)))
+    });
+    let mut reused = LinearResponse::default();
+    g.bench_function("simulate_into_reused", |b| {
+        b.iter(|| {
+            simulate_into(
+                black_box(&scene.vehicle),
+                black_box(&inputs),
+                &scene.initial,
+                scene.run.timestep_s,
+                &mut reused,
+            )
+            .expect("valid inputs")
+        })
     });
     let d = Discretization::new(&scene.vehicle, scene.run.timestep_s);
     g.bench_function("recurrence_only", |b| {

@@ -481,3 +481,16 @@ fn bad_inputs_are_errors() {
     assert!(simulate(&v, &nan, &InitialState::default(), 0.001).is_err());
     assert!(simulate(&v, &WheelInputs::default(), &InitialState::default(), 0.001).is_err());
 }
+
+#[test]
+fn simulate_into_reuses_memory_and_gives_the_same_answer() {
+    use halfcar::linear::response::simulate_into;
+    let scene = paper_scene(0.001);
+    let inputs = road_inputs(&scene);
+    let fresh = respond(&scene);
+    let mut reused = respond(&paper_scene(0.002)); // different length and values
+    simulate_into(&scene.vehicle, &inputs, &scene.initial, 0.001, &mut reused).unwrap();
+    assert_eq!(reused, fresh);
+    assert!(simulate_into(&scene.vehicle, &inputs, &scene.initial, 0.0, &mut reused).is_err());
+    assert!(reused.is_empty());
+}

@@ -166,6 +166,25 @@ impl LinearResponse {
         peak_signed(&self.pitch_rad)
     }
 
+    fn columns_mut(&mut self) -> [&mut Vec<f64>; 14] {
+        [
+            &mut self.t_s,
+            &mut self.heave_m,
+            &mut self.pitch_rad,
+            &mut self.heave_velocity_m_s,
+            &mut self.pitch_velocity_rad_s,
+            &mut self.heave_acceleration_m_s2,
+            &mut self.pitch_acceleration_rad_s2,
+            &mut self.front_input_m,
+            &mut self.rear_input_m,
+            &mut self.front_deflection_m,
+            &mut self.rear_deflection_m,
+            &mut self.front_force_n,
+            &mut self.rear_force_n,
+            &mut self.seat_acceleration_m_s2,
+        ]
+    }
+
     /// Every column, named with its unit, in a fixed order (the CSV of `halfcar linear`).
     pub fn to_table(&self) -> Table {
         let mut t = Table::default();
@@ -284,34 +303,54 @@ pub fn simulate(
     initial: &InitialState,
     timestep_s: f64,
 ) -> Result<LinearResponse, ResponseError> {
+    let mut out = LinearResponse::default();
+    simulate_into(vehicle, inputs, initial, timestep_s, &mut out)?;
+    Ok(out)
+}
+
+/// [`simulate`] into an existing response, reusing its columns' memory (for repeated solves,
+/// such as sweeps). On error `out` is left cleared.
+pub fn simulate_into(
+    vehicle: &Vehicle,
+    inputs: &WheelInputs,
+    initial: &InitialState,
+    timestep_s: f64,
+    out: &mut LinearResponse,
+) -> Result<(), ResponseError> {
+    for c in out.columns_mut() {
+        c.clear();
+    }
     if !(timestep_s.is_finite() && timestep_s > 0.0) {
         return Err(ResponseError::BadTimestep(timestep_s));
     }
     let n = check_inputs(inputs)?;
+    for c in out.columns_mut() {
+        c.reserve(n);
+    }
     let d = Discretization::new(vehicle, timestep_s);
     let (uf, ur) = (&inputs.front_m, &inputs.rear_m);
-
     let (rf, rr) = (&inputs.front_rate_m_s, &inputs.rear_rate_m_s);
 
     // Pass 1: the state recurrence z_{k+1} = Φ z_k + G₀u_k + G₁u_{k+1}, the only sequential
-    // part; written with plain scalars so that the input terms (independent of z) overlap
-    // with the Φ·z chain.
-    let mut y = vec![0.0; n];
-    let mut th = vec![0.0; n];
-    let mut py = vec![0.0; n];
-    let mut pth = vec![0.0; n];
+    // part; plain scalars, so the input terms (independent of z) overlap the Φ·z chain. The
+    // velocity columns hold p = q̇ − M⁻¹B_c u until pass 2.
     let f = d.rate_feedthrough;
-    let z0 = [
+    let phi: [[f64; 4]; 4] = std::array::from_fn(|i| std::array::from_fn(|j| d.phi[(i, j)]));
+    let g0: [[f64; 2]; 4] = std::array::from_fn(|i| [d.g0[(i, 0)], d.g0[(i, 1)]]);
+    let g1: [[f64; 2]; 4] = std::array::from_fn(|i| [d.g1[(i, 0)], d.g1[(i, 1)]]);
+    let mut z = [
         initial.heave_m,
         initial.pitch_rad,
         initial.heave_velocity_m_s - (f[(0, 0)] * uf[0] + f[(0, 1)] * ur[0]),
         initial.pitch_velocity_rad_s - (f[(1, 0)] * uf[0] + f[(1, 1)] * ur[0]),
     ];
-    let phi: [[f64; 4]; 4] = std::array::from_fn(|i| std::array::from_fn(|j| d.phi[(i, j)]));
-    let g0: [[f64; 2]; 4] = std::array::from_fn(|i| [d.g0[(i, 0)], d.g0[(i, 1)]]);
-    let g1: [[f64; 2]; 4] = std::array::from_fn(|i| [d.g1[(i, 0)], d.g1[(i, 1)]]);
-    let mut z = z0;
-    (y[0], th[0], py[0], pth[0]) = (z[0], z[1], z[2], z[3]);
+    let push_z = |z: &[f64; 4], out: &mut LinearResponse| {
+        out.heave_m.push(z[0]);
+        out.pitch_rad.push(z[1]);
+        out.heave_velocity_m_s.push(z[2]);
+        out.pitch_velocity_rad_s.push(z[3]);
+    };
+    push_z(&z, out);
     for k in 1..n {
         let (a0, a1, b0, b1) = (uf[k - 1], ur[k - 1], uf[k], ur[k]);
         let w: [f64; 4] =
@@ -319,10 +358,10 @@ pub fn simulate(
         z = std::array::from_fn(|i| {
             (phi[i][0] * z[0] + phi[i][1] * z[1]) + (phi[i][2] * z[2] + phi[i][3] * z[3]) + w[i]
         });
-        (y[k], th[k], py[k], pth[k]) = (z[0], z[1], z[2], z[3]);
+        push_z(&z, out);
     }
 
-    // Pass 2: outputs, independent per sample (vectorizable).
+    // Pass 2: outputs, independent per sample.
     let m = Matrices::new(vehicle);
     let minv = m.mass_inverse();
     let lf = vehicle.axle_x_m(AxleId::Front);
@@ -337,46 +376,31 @@ pub fn simulate(
     );
     let seat = vehicle.seat_x_m;
     let (m_inv, j_inv) = (minv[(0, 0)], minv[(1, 1)]);
-    let col = || Vec::<f64>::with_capacity(n);
-    let (mut yd, mut thd, mut ydd, mut thdd) = (col(), col(), col(), col());
-    let (mut df, mut dr, mut ff, mut fr, mut seat_a) = (col(), col(), col(), col(), col());
     for k in 0..n {
         let (uf_k, ur_k) = (uf[k], ur[k]);
-        let v_y = py[k] + f[(0, 0)] * uf_k + f[(0, 1)] * ur_k;
-        let v_th = pth[k] + f[(1, 0)] * uf_k + f[(1, 1)] * ur_k;
-        let d_f = uf_k - (y[k] + lf * th[k]);
-        let d_r = ur_k - (y[k] + lr * th[k]);
+        let (y, th) = (out.heave_m[k], out.pitch_rad[k]);
+        let v_y = out.heave_velocity_m_s[k] + f[(0, 0)] * uf_k + f[(0, 1)] * ur_k;
+        let v_th = out.pitch_velocity_rad_s[k] + f[(1, 0)] * uf_k + f[(1, 1)] * ur_k;
+        let d_f = uf_k - (y + lf * th);
+        let d_r = ur_k - (y + lr * th);
         let f_f = kf * d_f + cf * (rf[k] - (v_y + lf * v_th));
         let f_r = kr * d_r + cr * (rr[k] - (v_y + lr * v_th));
         let a_y = m_inv * (f_f + f_r);
         let a_th = j_inv * (lf * f_f + lr * f_r);
-        yd.push(v_y);
-        thd.push(v_th);
-        ydd.push(a_y);
-        thdd.push(a_th);
-        df.push(d_f);
-        dr.push(d_r);
-        ff.push(f_f);
-        fr.push(f_r);
-        seat_a.push(a_y + seat * a_th);
+        out.heave_velocity_m_s[k] = v_y;
+        out.pitch_velocity_rad_s[k] = v_th;
+        out.heave_acceleration_m_s2.push(a_y);
+        out.pitch_acceleration_rad_s2.push(a_th);
+        out.front_deflection_m.push(d_f);
+        out.rear_deflection_m.push(d_r);
+        out.front_force_n.push(f_f);
+        out.rear_force_n.push(f_r);
+        out.seat_acceleration_m_s2.push(a_y + seat * a_th);
     }
-    let out = LinearResponse {
-        t_s: inputs.t_s.clone(),
-        heave_m: y,
-        pitch_rad: th,
-        heave_velocity_m_s: yd,
-        pitch_velocity_rad_s: thd,
-        heave_acceleration_m_s2: ydd,
-        pitch_acceleration_rad_s2: thdd,
-        front_input_m: uf.clone(),
-        rear_input_m: ur.clone(),
-        front_deflection_m: df,
-        rear_deflection_m: dr,
-        front_force_n: ff,
-        rear_force_n: fr,
-        seat_acceleration_m_s2: seat_a,
-    };
-    Ok(out)
+    out.t_s.extend_from_slice(&inputs.t_s);
+    out.front_input_m.extend_from_slice(uf);
+    out.rear_input_m.extend_from_slice(ur);
+    Ok(())
 }
 
 /// The geometric shapes of a scene's road: every obstacle but pulses (which are prescribed
