@@ -25,13 +25,17 @@
 //! - [`road`]: obstacles as geometry;
 //! - [`linear`]: the analytic model;
 //! - [`engine`]: the Rapier model;
+//! - [`compare`]: engine vs linear model, metrics and the validity verdict;
 //! - [`criteria`]: design checks with their sources;
+//! - [`plot`]: PNG/SVG figures;
 //! - [`output`]: atomic file output and CSV tables.
 
+pub mod compare;
 pub mod criteria;
 pub mod engine;
 pub mod linear;
 pub mod output;
+pub mod plot;
 pub mod road;
 pub mod scene;
 pub mod vehicle;

@@ -1,6 +1,7 @@
 //! Subcommands, one file each. Exit codes: 0 success, 1 failure writing output or other
 //! runtime error, 2 bad input (scene file or arguments), 3 the engine diverged.
 
+mod compare;
 mod linear;
 mod modes;
 mod run;
@@ -25,6 +26,8 @@ enum Command {
     Frf(linear::FrfArgs),
     /// Run the scene in the Rapier engine.
     Run(run::Args),
+    /// Run both models, compare them, and judge where the linear model is valid.
+    Compare(compare::Args),
 }
 
 /// Bad command-line input discovered after parsing (exit code 2).
@@ -46,6 +49,7 @@ pub fn run() -> i32 {
         Command::Linear(a) => linear::run(a),
         Command::Frf(a) => linear::run_frf(a),
         Command::Run(a) => run::run(a),
+        Command::Compare(a) => compare::run(a),
     };
     match result {
         Ok(()) => 0,

@@ -1,0 +1,158 @@
+//! `halfcar compare SCENE [--json] [--plot FILE] [--csv FILE]`.
+
+use super::UsageError;
+use anyhow::{Context, Result};
+use halfcar::compare::{compare, CompareOptions, Comparison};
+use halfcar::plot::{self, CompareFigure};
+use halfcar::Scene;
+use serde_json::json;
+use std::path::PathBuf;
+
+/// Arguments of `halfcar compare`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Scene file (TOML).
+    pub scene: PathBuf,
+    /// Print the metrics and verdict as JSON.
+    #[arg(long)]
+    pub json: bool,
+    /// Draw heave and pitch, engine beside linear, to this PNG or SVG file.
+    #[arg(long, value_name = "FILE.png|FILE.svg")]
+    pub plot: Option<PathBuf>,
+    /// Write the aligned time series as CSV.
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+    /// NRMSE above which the linear model is judged invalid, percent.
+    #[arg(long, value_name = "PERCENT", default_value_t = 5.0)]
+    pub nrmse_threshold_percent: f64,
+    /// Largest pitch for the small-angle assumption, degrees.
+    #[arg(long, value_name = "DEG", default_value_t = 10.0)]
+    pub max_pitch_deg: f64,
+}
+
+impl Args {
+    /// The verdict's thresholds, checked.
+    pub fn options(&self) -> Result<CompareOptions, UsageError> {
+        let t = self.nrmse_threshold_percent;
+        if !(t.is_finite() && t > 0.0) {
+            return Err(UsageError(format!(
+                "--nrmse-threshold-percent {t}: allowed > 0 (percent)"
+            )));
+        }
+        let p = self.max_pitch_deg;
+        if !(p.is_finite() && p > 0.0 && p < 90.0) {
+            return Err(UsageError(format!(
+                "--max-pitch-deg {p}: allowed > 0 and < 90 (degrees)"
+            )));
+        }
+        Ok(CompareOptions {
+            nrmse_threshold: t / 100.0,
+            max_pitch_rad: p.to_radians(),
+        })
+    }
+}
+
+pub fn run(args: Args) -> Result<()> {
+    let options = args.options()?;
+    if let Some(p) = &args.plot {
+        plot::format_of(p).map_err(|e| UsageError(e.to_string()))?;
+    }
+    let scene = Scene::load(&args.scene)?;
+    let c = compare(&scene, &options)?;
+    if let Some(path) = &args.csv {
+        c.to_table().save_csv(path)?;
+    }
+    if let Some(path) = &args.plot {
+        plot::render(
+            path,
+            (1400, 900),
+            &CompareFigure {
+                comparison: &c,
+                title: &scene.name,
+            },
+        )
+        .with_context(|| format!("plot for {}", args.scene.display()))?;
+    }
+    if args.json {
+        super::print_json(&to_json(&c));
+    } else {
+        print_summary(&scene, &c);
+    }
+    Ok(())
+}
+
+/// The `--json` interface. First keys as the issue fixes them; add keys, never rename.
+pub fn to_json(c: &Comparison) -> serde_json::Value {
+    let m = &c.metrics;
+    json!({
+        "nrmse_heave": m.nrmse_heave,
+        "nrmse_pitch": m.nrmse_pitch,
+        "engine": m.engine,
+        "linear": m.linear,
+        "lift_off": m.lift_off,
+        "linear_valid": m.linear_valid,
+        "reasons": m.reasons,
+        "nrmse_heave_measured": m.nrmse_heave_measured,
+        "nrmse_pitch_measured": m.nrmse_pitch_measured,
+        "linear_measured": m.linear_measured,
+        "peak_heave_error_m": m.peak_heave_error_m,
+        "peak_pitch_error_rad": m.peak_pitch_error_rad,
+        "lift_off_duration_s": m.lift_off_duration_s,
+        "max_lift_off_gap_m": m.max_lift_off_gap_m,
+        "max_pitch_deg": m.max_pitch_deg,
+        "small_angle_error": m.small_angle_error,
+        "steps": c.engine.steps,
+        "step_cost_us": c.engine.step_cost_us,
+    })
+}
+
+fn print_summary(scene: &Scene, c: &Comparison) {
+    let m = &c.metrics;
+    println!("{}\n", scene.name);
+    println!(
+        "{:<30} {:>14} {:>14} {:>14}",
+        "", "engine", "linear (env.)", "linear (meas.)"
+    );
+    let row = |name: &str, f: &dyn Fn(&halfcar::compare::ModelSummary) -> String| {
+        println!(
+            "{:<30} {:>14} {:>14} {:>14}",
+            name,
+            f(&m.engine),
+            f(&m.linear),
+            f(&m.linear_measured)
+        );
+    };
+    row("peak heave (m)", &|s| format!("{:.4}", s.peak_heave_m));
+    row("  at (s)", &|s| format!("{:.3}", s.peak_heave_time_s));
+    row("peak pitch (deg)", &|s| {
+        format!("{:.2}", s.peak_pitch_rad.to_degrees())
+    });
+    row("  at (s)", &|s| format!("{:.3}", s.peak_pitch_time_s));
+    row("settle time (s)", &|s| {
+        s.settle_time_s
+            .map_or("unsettled".into(), |v| format!("{v:.3}"))
+    });
+    println!(
+        "\nNRMSE vs envelope prediction: heave {:.2} %, pitch {:.2} %",
+        m.nrmse_heave * 100.0,
+        m.nrmse_pitch * 100.0
+    );
+    println!(
+        "NRMSE vs measured-path prediction: heave {:.2} %, pitch {:.2} %",
+        m.nrmse_heave_measured * 100.0,
+        m.nrmse_pitch_measured * 100.0
+    );
+    println!(
+        "largest pitch {:.2}° (sin θ ≈ θ errs {:.2} %)",
+        m.max_pitch_deg,
+        m.small_angle_error * 100.0
+    );
+    if m.linear_valid {
+        println!("\nlinear model valid: yes");
+    } else {
+        println!("\nlinear model valid: no");
+        for r in &m.reasons {
+            println!("  - {r}");
+        }
+    }
+}

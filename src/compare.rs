@@ -1,0 +1,312 @@
+//! Engine versus linear model on one scene: alignment, metrics, lift-off and the validity
+//! verdict.
+//!
+//! Both models are measured from static equilibrium and sampled at the same times
+//! t_k = k·dt. Two linear predictions are made:
+//!
+//! - **envelope**: the linear model driven by the geometric envelope of the road, the rise of
+//!   a rigid wheel's centre rolling over it ([`crate::linear::response::road_inputs`]) — what a
+//!   designer would do by hand;
+//! - **measured**: the linear model driven by the wheel-centre paths the engine actually
+//!   produced. It sees the same spring inputs as the engine's chassis, so what remains
+//!   between it and the engine is chassis-dynamics error (large angles, the geometry of the
+//!   suspension axes); the envelope prediction adds the contact effects on top (lift-off,
+//!   contact softness, the tyre not following the road).
+//!
+//! ## The verdict
+//!
+//! `linear_valid` is true when no wheel leaves the ground, the NRMSE of heave and of pitch of
+//! the envelope prediction are both at most [`CompareOptions::nrmse_threshold`] (default 5 %),
+//! and the largest pitch stays within [`CompareOptions::max_pitch_rad`] (default 10°, where
+//! sin θ ≈ θ errs by 0.5 % and cos θ ≈ 1 by 1.5 %). Each failed condition gives a reason in
+//! words.
+
+use crate::engine::{self, nrmse, EngineError, EngineRun, LiftOff};
+use crate::linear::response::{
+    peak_signed, rear_input_onset_s, road_inputs, settle_time_s, simulate, LinearResponse,
+    WheelInputs,
+};
+use crate::output::Table;
+use crate::scene::Scene;
+use crate::vehicle::AxleId;
+use serde::Serialize;
+
+/// Thresholds of the verdict.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CompareOptions {
+    /// Largest NRMSE of heave and of pitch for the linear model to count as valid, as a
+    /// fraction (0.05 = 5 %). Default 0.05.
+    pub nrmse_threshold: f64,
+    /// Largest |pitch| for the small-angle assumption, rad. Default 10° (0.1745 rad).
+    pub max_pitch_rad: f64,
+}
+
+impl Default for CompareOptions {
+    fn default() -> Self {
+        Self {
+            nrmse_threshold: 0.05,
+            max_pitch_rad: 10f64.to_radians(),
+        }
+    }
+}
+
+/// Peaks and settling of one model's response.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ModelSummary {
+    /// Heave of largest magnitude, signed, m.
+    pub peak_heave_m: f64,
+    /// Pitch of largest magnitude, signed, rad.
+    pub peak_pitch_rad: f64,
+    /// When the heave peak occurs, s.
+    pub peak_heave_time_s: f64,
+    /// When the pitch peak occurs, s.
+    pub peak_pitch_time_s: f64,
+    /// Settling time after the rear wheel's input begins, s; `None` if unsettled at the end.
+    pub settle_time_s: Option<f64>,
+}
+
+impl ModelSummary {
+    fn new(t_s: &[f64], heave_m: &[f64], pitch_rad: &[f64], from_s: f64) -> ModelSummary {
+        ModelSummary {
+            peak_heave_m: peak_signed(heave_m),
+            peak_pitch_rad: peak_signed(pitch_rad),
+            peak_heave_time_s: t_s[argmax_abs(heave_m)],
+            peak_pitch_time_s: t_s[argmax_abs(pitch_rad)],
+            settle_time_s: settle_time_s(t_s, heave_m, pitch_rad, from_s),
+        }
+    }
+}
+
+fn argmax_abs(x: &[f64]) -> usize {
+    (0..x.len())
+        .max_by(|&a, &b| x[a].abs().total_cmp(&x[b].abs()).then(b.cmp(&a)))
+        .unwrap_or(0)
+}
+
+/// The metrics of a comparison.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Metrics {
+    /// NRMSE of heave, engine vs the envelope prediction: RMS(engine − linear) / (max − min
+    /// of linear), over the run.
+    pub nrmse_heave: f64,
+    /// NRMSE of pitch, engine vs the envelope prediction.
+    pub nrmse_pitch: f64,
+    /// NRMSE of heave, engine vs the measured-path prediction.
+    pub nrmse_heave_measured: f64,
+    /// NRMSE of pitch, engine vs the measured-path prediction.
+    pub nrmse_pitch_measured: f64,
+    /// The engine's peaks and settling.
+    pub engine: ModelSummary,
+    /// The envelope prediction's peaks and settling.
+    pub linear: ModelSummary,
+    /// The measured-path prediction's peaks and settling.
+    pub linear_measured: ModelSummary,
+    /// |engine peak heave| − |linear peak heave|, m.
+    pub peak_heave_error_m: f64,
+    /// |engine peak pitch| − |linear peak pitch|, rad.
+    pub peak_pitch_error_rad: f64,
+    /// Intervals in which a wheel touches nothing.
+    pub lift_off: Vec<LiftOffJson>,
+    /// Total time any wheel is airborne, s (overlaps of the two wheels count twice).
+    pub lift_off_duration_s: f64,
+    /// Largest gap between a wheel and the road in any lift-off, m (0 without lift-off).
+    pub max_lift_off_gap_m: f64,
+    /// Largest |pitch| of the engine, degrees.
+    pub max_pitch_deg: f64,
+    /// Relative error of sin θ ≈ θ at the largest pitch: 1 − sin θ / θ.
+    pub small_angle_error: f64,
+    /// The verdict (see the module docs).
+    pub linear_valid: bool,
+    /// Why `linear_valid` is false, in words; empty when it is true.
+    pub reasons: Vec<String>,
+}
+
+/// A lift-off interval as the JSON interface shows it.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct LiftOffJson {
+    /// `"front"` or `"rear"`.
+    pub wheel: &'static str,
+    /// Start, s.
+    pub start_s: f64,
+    /// End, s.
+    pub end_s: f64,
+    /// Largest gap to the road below, m.
+    pub max_gap_m: f64,
+}
+
+impl From<&LiftOff> for LiftOffJson {
+    fn from(l: &LiftOff) -> Self {
+        LiftOffJson {
+            wheel: l.wheel.name(),
+            start_s: l.start_s,
+            end_s: l.end_s,
+            max_gap_m: l.max_gap_m,
+        }
+    }
+}
+
+/// Both models on one scene, aligned sample by sample.
+#[derive(Debug, Clone)]
+pub struct Comparison {
+    /// The engine run.
+    pub engine: EngineRun,
+    /// Wheel-centre inputs of the envelope prediction.
+    pub envelope_inputs: WheelInputs,
+    /// The linear model driven by the road's envelope.
+    pub linear: LinearResponse,
+    /// The linear model driven by the engine's measured wheel-centre paths.
+    pub linear_measured: LinearResponse,
+    /// Metrics and verdict.
+    pub metrics: Metrics,
+}
+
+/// Runs both models on `scene` and compares them.
+pub fn compare(scene: &Scene, options: &CompareOptions) -> Result<Comparison, EngineError> {
+    let engine = engine::run(scene)?;
+    Ok(compare_run(scene, engine, options))
+}
+
+/// Compares a finished engine run of `scene` with the linear model (for callers that ran
+/// the engine themselves, such as a recording observer).
+pub fn compare_run(scene: &Scene, engine: EngineRun, options: &CompareOptions) -> Comparison {
+    let dt = scene.run.timestep_s;
+    let envelope_inputs = road_inputs(scene);
+    let linear = simulate(&scene.vehicle, &envelope_inputs, &scene.initial, dt)
+        .expect("a validated scene gives finite inputs of one length");
+    let measured = WheelInputs::from_heights(
+        dt,
+        engine.wheel(AxleId::Front).rise_m.clone(),
+        engine.wheel(AxleId::Rear).rise_m.clone(),
+    );
+    let linear_measured = simulate(&scene.vehicle, &measured, &scene.initial, dt)
+        .expect("the engine's samples are finite (it stops on divergence)");
+    let metrics = metrics(scene, &engine, &linear, &linear_measured, options);
+    Comparison {
+        engine,
+        envelope_inputs,
+        linear,
+        linear_measured,
+        metrics,
+    }
+}
+
+fn metrics(
+    scene: &Scene,
+    engine: &EngineRun,
+    linear: &LinearResponse,
+    measured: &LinearResponse,
+    options: &CompareOptions,
+) -> Metrics {
+    let from_s = rear_input_onset_s(scene);
+    let t = &engine.t_s;
+    let e = ModelSummary::new(t, &engine.heave_m, &engine.pitch_rad, from_s);
+    let l = ModelSummary::new(&linear.t_s, &linear.heave_m, &linear.pitch_rad, from_s);
+    let m = ModelSummary::new(&measured.t_s, &measured.heave_m, &measured.pitch_rad, from_s);
+    let nrmse_heave = nrmse(&engine.heave_m, &linear.heave_m);
+    let nrmse_pitch = nrmse(&engine.pitch_rad, &linear.pitch_rad);
+    let max_pitch_rad = engine.pitch_rad.iter().fold(0.0f64, |a, p| a.max(p.abs()));
+    let small_angle_error = if max_pitch_rad > 0.0 {
+        1.0 - max_pitch_rad.sin() / max_pitch_rad
+    } else {
+        0.0
+    };
+    let lift_off: Vec<LiftOffJson> = engine.lift_off.iter().map(LiftOffJson::from).collect();
+
+    let mut reasons = Vec::new();
+    for l in &lift_off {
+        reasons.push(format!(
+            "{} wheel airborne {:.2}–{:.2} s, {:.1} cm",
+            l.wheel,
+            l.start_s,
+            l.end_s,
+            l.max_gap_m * 100.0
+        ));
+    }
+    for (what, value) in [("heave", nrmse_heave), ("pitch", nrmse_pitch)] {
+        // NaN (a constant linear response) cannot be judged against a threshold.
+        if !(value <= options.nrmse_threshold) {
+            reasons.push(format!(
+                "NRMSE of {what} {:.1} % > {:.1} %",
+                value * 100.0,
+                options.nrmse_threshold * 100.0
+            ));
+        }
+    }
+    if max_pitch_rad > options.max_pitch_rad {
+        reasons.push(format!(
+            "pitch {:.1}° > {:.1}° (small-angle limit)",
+            max_pitch_rad.to_degrees(),
+            options.max_pitch_rad.to_degrees()
+        ));
+    }
+    Metrics {
+        nrmse_heave,
+        nrmse_pitch,
+        nrmse_heave_measured: nrmse(&engine.heave_m, &measured.heave_m),
+        nrmse_pitch_measured: nrmse(&engine.pitch_rad, &measured.pitch_rad),
+        peak_heave_error_m: e.peak_heave_m.abs() - l.peak_heave_m.abs(),
+        peak_pitch_error_rad: e.peak_pitch_rad.abs() - l.peak_pitch_rad.abs(),
+        engine: e,
+        linear: l,
+        linear_measured: m,
+        lift_off_duration_s: lift_off.iter().map(|l| l.end_s - l.start_s).sum(),
+        max_lift_off_gap_m: lift_off.iter().fold(0.0, |a, l| a.max(l.max_gap_m)),
+        lift_off,
+        max_pitch_deg: max_pitch_rad.to_degrees(),
+        small_angle_error,
+        linear_valid: reasons.is_empty(),
+        reasons,
+    }
+}
+
+/// Time intervals in which `y` is non-zero (beyond `tolerance`), as (start, end) pairs, s.
+pub fn active_intervals(t_s: &[f64], y: &[f64], tolerance: f64) -> Vec<(f64, f64)> {
+    let mut out = Vec::new();
+    let mut start = None;
+    for (k, (&t, &v)) in t_s.iter().zip(y).enumerate() {
+        match (v.abs() > tolerance, start) {
+            (true, None) => start = Some(t_s[k.saturating_sub(1)]),
+            (false, Some(s)) => {
+                out.push((s, t));
+                start = None;
+            }
+            _ => {}
+        }
+    }
+    if let (Some(s), Some(&end)) = (start, t_s.last()) {
+        out.push((s, end));
+    }
+    out
+}
+
+impl Comparison {
+    /// When each wheel is over an obstacle (its envelope input is non-zero), s.
+    pub fn obstacle_contacts(&self) -> [Vec<(f64, f64)>; 2] {
+        let i = &self.envelope_inputs;
+        [
+            active_intervals(&i.t_s, &i.front_m, 1e-9),
+            active_intervals(&i.t_s, &i.rear_m, 1e-9),
+        ]
+    }
+
+    /// The aligned series as a table (units in the names), for CSV.
+    pub fn to_table(&self) -> Table {
+        let e = &self.engine;
+        let mut t = Table::default();
+        t.push("t_s", e.t_s.clone());
+        t.push("engine_heave_m", e.heave_m.clone());
+        t.push("linear_heave_m", self.linear.heave_m.clone());
+        t.push("linear_measured_heave_m", self.linear_measured.heave_m.clone());
+        t.push("engine_pitch_rad", e.pitch_rad.clone());
+        t.push("linear_pitch_rad", self.linear.pitch_rad.clone());
+        t.push("linear_measured_pitch_rad", self.linear_measured.pitch_rad.clone());
+        t.push("front_envelope_m", self.envelope_inputs.front_m.clone());
+        t.push("rear_envelope_m", self.envelope_inputs.rear_m.clone());
+        for axle in AxleId::BOTH {
+            let w = e.wheel(axle);
+            t.push(format!("{}_rise_m", axle.name()), w.rise_m.clone());
+            t.push(format!("{}_contact", axle.name()), w.contact.clone());
+        }
+        t
+    }
+}
