@@ -404,10 +404,18 @@ fn metadata_explains_the_recording() {
     let m = &md.metadata;
     assert_eq!(m["scene_toml"], SHORT_LOG);
     assert_eq!(m["halfcar_version"], env!("CARGO_PKG_VERSION"));
-    assert_eq!(m["solver_iterations"], "4");
+    let e = scene(SHORT_LOG).engine;
+    assert_eq!(m["solver_iterations"], e.solver_iterations.to_string());
     assert_eq!(m["timestep_s"], "0.001");
     assert_eq!(m["record_hz"], "100");
-    assert_eq!(m["contact_natural_frequency_hz"], "30");
+    assert_eq!(
+        m["contact_natural_frequency_hz"],
+        e.contact_natural_frequency_hz.to_string()
+    );
+    assert_eq!(
+        m["contact_damping_ratio"],
+        e.contact_damping_ratio.to_string()
+    );
     assert_eq!(m["drive"], "rig");
     assert_eq!(m["scene_name"], "short log run");
 }
@@ -571,4 +579,69 @@ fn cli_diverging_run_leaves_no_recording() {
         1,
         "only the scene file: no target, no temporary file"
     );
+}
+
+#[test]
+fn the_layout_shows_the_recorded_topics_and_fields() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/foxglove/halfcar-layout.json");
+    let layout: Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let panels = layout["configById"].as_object().unwrap();
+    let three_d: Vec<&Value> = panels
+        .iter()
+        .filter(|(k, _)| k.starts_with("3D!"))
+        .map(|(_, v)| v)
+        .collect();
+    assert_eq!(three_d.len(), 1);
+    assert_eq!(three_d[0]["followTf"], FRAME_CHASSIS);
+    for topic in three_d[0]["topics"].as_object().unwrap().keys() {
+        assert!([TOPIC_ROAD, TOPIC_CAR].contains(&topic.as_str()), "{topic}");
+    }
+    // Every plotted path exists in a recorded (compare-style) signals message.
+    let (bytes, _) = record(SHORT_LOG, 100.0, true);
+    let all = messages(&bytes);
+    let signal = &on(&all, TOPIC_SIGNALS)[1].2;
+    let mut plotted = Vec::new();
+    for (_, panel) in panels.iter().filter(|(k, _)| k.starts_with("Plot!")) {
+        for p in panel["paths"].as_array().unwrap() {
+            let value = p["value"].as_str().unwrap();
+            let field = value.strip_prefix("/signals.").expect("a /signals path");
+            let v = field.split('.').fold(signal, |v, key| &v[key]);
+            assert!(v.is_number(), "{value} is not a number in {signal}");
+            plotted.push(field.to_string());
+        }
+    }
+    assert!(plotted.contains(&"heave_m".to_string()));
+    assert!(plotted.contains(&"pitch_rad".to_string()));
+    // The layout's panels are all placed.
+    let placed = layout["layout"].to_string();
+    for id in panels.keys() {
+        assert!(
+            placed.contains(id.as_str()),
+            "{id} is not in the layout tree"
+        );
+    }
+}
+
+#[test]
+fn compare_style_recording_carries_the_real_linear_response() {
+    let s = scene(SHORT_LOG);
+    let linear = halfcar::linear::response::respond(&s);
+    let dt_s = s.run.timestep_s;
+    assert!(LinearPoint::at(&linear, -1.0, dt_s).is_none());
+    assert!(LinearPoint::at(&linear, 1e6, dt_s).is_none());
+    let mut rec = Recorder::new(Cursor::new(Vec::new()), &s, &options(100.0, SHORT_LOG)).unwrap();
+    engine::run_observed(&s, &mut |x| {
+        rec.observe(x, LinearPoint::at(&linear, x.t_s, dt_s))
+    })
+    .unwrap();
+    let bytes = rec.finish().unwrap().0.into_inner();
+    let texts = messages_text(&bytes);
+    let mut n = 0;
+    for (k, (_, _, text)) in texts.iter().filter(|m| m.0 == TOPIC_SIGNALS).enumerate() {
+        let i = 10 * k;
+        assert_eq!(exact(text, &["linear", "heave_m"]), linear.heave_m[i]);
+        assert_eq!(exact(text, &["linear", "pitch_rad"]), linear.pitch_rad[i]);
+        n += 1;
+    }
+    assert_eq!(n, 101);
 }

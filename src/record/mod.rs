@@ -32,6 +32,34 @@
 //! Foxglove's 3D view is z-up; the conversion from halfcar's axes lives in one place, the
 //! `axes` module (Foxglove (x, y, z) = halfcar (x, −z, y)). Signals stay in halfcar's axes.
 //!
+//! ## Use
+//!
+//! `run` records the engine alone; `compare` adds the linear prediction at each sample's time
+//! (the linear response is on the same grid t = k·timestep):
+//!
+//! ```no_run
+//! use halfcar::record::{LinearPoint, RecordFile, RecordOptions};
+//! # fn main() -> Result<(), Box<dyn std::error::Error>> {
+//! let path = std::path::Path::new("scenes/baja-log.toml");
+//! let text = std::fs::read_to_string(path)?;
+//! let scene = halfcar::Scene::from_toml_str(&text, path)?;
+//! let linear = halfcar::linear::response::respond(&scene);
+//! let options = RecordOptions {
+//!     rate_hz: 100.0,
+//!     scene_text: Some(text),
+//!     command: "compare".into(),
+//! };
+//! let mut rec = RecordFile::create("log.mcap".as_ref(), &scene, &options)?;
+//! let dt_s = scene.run.timestep_s;
+//! let run = halfcar::engine::run_observed(&scene, &mut |s| {
+//!     rec.observe(s, LinearPoint::at(&linear, s.t_s, dt_s))
+//! })?; // on an error `rec` is dropped: no file at the target
+//! rec.commit()?;
+//! # let _ = run;
+//! # Ok(())
+//! # }
+//! ```
+//!
 //! ## Files
 //!
 //! [`RecordFile`] writes beside the target, as `output::temp_path` names it, and renames it
@@ -107,6 +135,27 @@ pub struct LinearPoint {
     pub heave_m: f64,
     /// Pitch, rad, positive nose up.
     pub pitch_rad: f64,
+}
+
+impl LinearPoint {
+    /// The linear response's values at time `t_s` of a run stepped at `timestep_s` (sample
+    /// k = round(t_s / timestep_s)); `None` when the response has no sample at that time.
+    pub fn at(
+        response: &crate::linear::response::LinearResponse,
+        t_s: f64,
+        timestep_s: f64,
+    ) -> Option<LinearPoint> {
+        let k = (t_s / timestep_s).round();
+        if k.is_nan() || k < 0.0 {
+            return None;
+        }
+        let k = k as usize;
+        let t = *response.t_s.get(k)?;
+        ((t - t_s).abs() <= 0.5 * timestep_s).then(|| LinearPoint {
+            heave_m: response.heave_m[k],
+            pitch_rad: response.pitch_rad[k],
+        })
+    }
 }
 
 /// How to record.
