@@ -25,12 +25,14 @@
 //! - [`road`]: obstacles as geometry;
 //! - [`linear`]: the analytic model;
 //! - [`engine`]: the Rapier model;
+//! - [`comfort`]: ISO 2631-1 W_k weighting, a_w, VDV and the Annex C comfort band;
 //! - [`compare`]: engine vs linear model, metrics and the validity verdict;
 //! - [`criteria`]: design checks with their sources;
 //! - [`plot`]: PNG/SVG figures;
 //! - [`output`]: atomic file output and CSV tables;
 //! - [`record`]: MCAP recordings of engine runs for Foxglove.
 
+pub mod comfort;
 pub mod compare;
 pub mod criteria;
 pub mod engine;
