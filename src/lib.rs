@@ -30,7 +30,8 @@
 //! - [`criteria`]: design checks with their sources;
 //! - [`plot`]: PNG/SVG figures;
 //! - [`output`]: atomic file output and CSV tables;
-//! - [`record`]: MCAP recordings of engine runs for Foxglove.
+//! - [`record`]: MCAP recordings of engine runs for Foxglove;
+//! - [`sweep`]: parameter sweeps over scene values, in parallel, and the validity map.
 
 pub mod comfort;
 pub mod compare;
@@ -42,6 +43,7 @@ pub mod plot;
 pub mod record;
 pub mod road;
 pub mod scene;
+pub mod sweep;
 pub mod vehicle;
 
 pub use scene::Scene;

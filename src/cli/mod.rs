@@ -5,6 +5,7 @@ mod compare;
 mod linear;
 mod modes;
 mod run;
+mod sweep;
 
 use clap::{Parser, Subcommand};
 
@@ -28,6 +29,8 @@ enum Command {
     Run(run::Args),
     /// Run both models, compare them, and judge where the linear model is valid.
     Compare(compare::Args),
+    /// Compare the scene over a grid of values (parallel), with the validity map.
+    Sweep(sweep::Args),
 }
 
 /// Bad command-line input discovered after parsing (exit code 2).
@@ -50,6 +53,7 @@ pub fn run() -> i32 {
         Command::Frf(a) => linear::run_frf(a),
         Command::Run(a) => run::run(a),
         Command::Compare(a) => compare::run(a),
+        Command::Sweep(a) => sweep::run(a),
     };
     match result {
         Ok(()) => 0,

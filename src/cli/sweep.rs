@@ -1,0 +1,191 @@
+//! `halfcar sweep SCENE --set KEY=START:STOP:STEP … [--csv FILE] [--plot FILE.png]
+//! [--metric NAME] [--shard I/N] [--threads N] [--no-timing]`.
+
+use super::UsageError;
+use anyhow::{Context, Result};
+use halfcar::compare::CompareOptions;
+use halfcar::plot;
+use halfcar::sweep::{check_metric, Axis, Shard, Sweep, SweepError, SweepFigure};
+use halfcar::Scene;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use std::io::Write;
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// Arguments of `halfcar sweep`.
+#[derive(Debug, clap::Args)]
+#[command(after_help = "\
+KEY is a dotted scene path: run.speed_kmh, vehicle.mass_kg, vehicle.front.damping_ratio, \
+obstacle.0.diameter_m (the number indexes [[obstacle]] from 0), engine.solver_iterations.
+Several --set span their cartesian product, the first key outermost (it changes slowest).
+Every point is checked like a scene file before any run; a bad key or value exits with code 2.
+Setting vehicle.front.damping_ratio removes that axle's damping_ns_per_m from the scene (and \
+vice versa), since an axle takes exactly one of the two.
+
+Each point is a full `halfcar compare`. The CSV has one row per point: the swept keys, then \
+the metrics (nrmse_heave, nrmse_pitch, peaks, lift_off_duration_s, max_lift_off_gap_m, \
+linear_valid 1/0, diverged 1/0, steps, step_cost_us). A point whose engine diverges is kept \
+with diverged = 1 and NaN metrics.
+
+Example (the validity map):
+  halfcar sweep scenes/validity-map.toml --set run.speed_kmh=5:30:2.5 \\
+      --set obstacle.0.diameter_m=0.05:0.40:0.025 --csv map.csv --plot map.png")]
+pub struct Args {
+    /// Scene file (TOML): the base of every point.
+    pub scene: PathBuf,
+    /// A swept key and its values: KEY=START:STOP:STEP (STOP included when a step lands on
+    /// it; a negative step for a falling range) or KEY=a,b,c. Repeat for a grid.
+    #[arg(long = "set", value_name = "KEY=VALUES", required = true)]
+    pub set: Vec<String>,
+    /// Write the results as CSV to this file (default: stdout).
+    #[arg(long, value_name = "FILE")]
+    pub csv: Option<PathBuf>,
+    /// Draw the metric (a heat map with the linear_valid boundary for two keys, a line for
+    /// one) to this PNG or SVG file. Not with --shard.
+    #[arg(long, value_name = "FILE.png|FILE.svg")]
+    pub plot: Option<PathBuf>,
+    /// The metric to plot (a CSV column name).
+    #[arg(long, value_name = "NAME", default_value = "nrmse_pitch")]
+    pub metric: String,
+    /// Run only the I-th (from 1) of N equal contiguous parts of the points. The shards'
+    /// CSVs, concatenated in order with one header, equal the whole sweep's CSV.
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<String>,
+    /// Worker threads (default: all cores).
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
+    /// Leave out the step_cost_us column (wall time, which varies run to run), so that
+    /// repeated sweeps give byte-identical CSVs.
+    #[arg(long)]
+    pub no_timing: bool,
+    /// NRMSE above which the linear model is judged invalid, percent.
+    #[arg(long, value_name = "PERCENT", default_value_t = 5.0)]
+    pub nrmse_threshold_percent: f64,
+    /// Largest pitch for the small-angle assumption, degrees.
+    #[arg(long, value_name = "DEG", default_value_t = 10.0)]
+    pub max_pitch_deg: f64,
+}
+
+fn usage(e: SweepError) -> UsageError {
+    UsageError(e.to_string())
+}
+
+impl Args {
+    fn options(&self) -> Result<CompareOptions, UsageError> {
+        let t = self.nrmse_threshold_percent;
+        if !(t.is_finite() && t > 0.0) {
+            return Err(UsageError(format!(
+                "--nrmse-threshold-percent {t}: allowed > 0 (percent)"
+            )));
+        }
+        let p = self.max_pitch_deg;
+        if !(p.is_finite() && p > 0.0 && p < 90.0) {
+            return Err(UsageError(format!(
+                "--max-pitch-deg {p}: allowed > 0 and < 90 (degrees)"
+            )));
+        }
+        Ok(CompareOptions {
+            nrmse_threshold: t / 100.0,
+            max_pitch_rad: p.to_radians(),
+        })
+    }
+}
+
+pub fn run(args: Args) -> Result<()> {
+    // Everything is checked before any point runs.
+    let options = args.options()?;
+    let axes = args
+        .set
+        .iter()
+        .map(|s| Axis::parse(s))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(usage)?;
+    let shard = match &args.shard {
+        Some(s) => Shard::parse(s).map_err(usage)?,
+        None => Shard::ALL,
+    };
+    let metric = check_metric(&args.metric).map_err(usage)?;
+    if let Some(p) = &args.plot {
+        plot::format_of(p).map_err(|e| UsageError(e.to_string()))?;
+        if shard != Shard::ALL {
+            return Err(UsageError(
+                "--plot needs every point; run it without --shard (on the cluster, plot from one whole run)".into(),
+            )
+            .into());
+        }
+        if axes.len() > 2 {
+            return Err(UsageError(format!(
+                "--plot draws one or two swept keys; this sweep has {}",
+                axes.len()
+            ))
+            .into());
+        }
+    }
+    let threads = match args.threads {
+        Some(0) => return Err(UsageError("--threads 0: allowed >= 1".into()).into()),
+        Some(n) => n,
+        None => std::thread::available_parallelism().map_or(1, |n| n.get()),
+    };
+    // The file's own errors first, with their line and column.
+    Scene::load(&args.scene)?;
+    let text = std::fs::read_to_string(&args.scene)
+        .with_context(|| format!("cannot read {}", args.scene.display()))?;
+    let sweep = Sweep::new(&text, &args.scene, axes).map_err(usage)?;
+    let range = shard.range(sweep.len());
+
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .context("cannot start the worker threads")?;
+    let bar = ProgressBar::with_draw_target(Some(range.len() as u64), ProgressDrawTarget::stderr());
+    bar.set_style(
+        ProgressStyle::with_template(
+            "{bar:40} {pos}/{len} points  {per_sec}  {elapsed} elapsed, ETA {eta}",
+        )
+        .expect("the template is valid"),
+    );
+    let started = Instant::now();
+    let points = range.len();
+    let results = pool.install(|| sweep.run(range, &options, &|| bar.inc(1)));
+    bar.finish_and_clear();
+    let elapsed_s = started.elapsed().as_secs_f64();
+
+    let table = results.to_table(!args.no_timing);
+    match &args.csv {
+        Some(path) => table.save_csv(path)?,
+        None => {
+            let mut out = std::io::stdout().lock();
+            table
+                .write_csv(&mut out)
+                .and_then(|()| out.flush())
+                .context("cannot write the CSV to stdout")?;
+        }
+    }
+    if let Some(path) = &args.plot {
+        plot::render(
+            path,
+            (1400, 900),
+            &SweepFigure {
+                title: &sweep.name,
+                axes: &sweep.axes,
+                metric,
+                results: &results,
+            },
+        )
+        .with_context(|| format!("sweep plot of {}", args.scene.display()))?;
+    }
+    eprintln!(
+        "halfcar sweep: {points} of {} points in {elapsed_s:.2} s ({:.1} points/s, {threads} thread{}); linear model valid at {}",
+        sweep.len(),
+        points as f64 / elapsed_s.max(1e-9),
+        if threads == 1 { "" } else { "s" },
+        results.valid(),
+    );
+    let diverged = results.diverged();
+    if diverged > 0 {
+        eprintln!(
+            "halfcar sweep: warning: the engine diverged at {diverged} point(s); their rows have diverged = 1 and NaN metrics"
+        );
+    }
+    Ok(())
+}

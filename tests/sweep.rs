@@ -1,0 +1,416 @@
+//! `halfcar sweep`: a 2 × 10 grid end to end through the real binary (CSV shape and content),
+//! the same CSV whatever the thread count, shards that concatenate to the whole sweep, the
+//! plot, and bad `--set` input refused before any work, naming the key and the value. Also the
+//! library's `Sweep` against `compare` run by hand.
+
+use halfcar::compare::{compare, CompareOptions};
+use halfcar::scene::Scene;
+use halfcar::sweep::{Axis, Shard, Sweep, SweepError};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// The paper's car over a log, short and coarse so a debug build stays fast.
+const SHORT_LOG: &str = r#"
+name = "short log sweep"
+[vehicle]
+mass_kg = 103.5
+pitch_inertia_kg_m2 = 64.35
+[vehicle.front]
+cg_distance_m = 0.708
+stiffness_n_per_m = 9859.46
+damping_ratio = 0.4
+[vehicle.rear]
+cg_distance_m = 0.630
+stiffness_n_per_m = 18402.70
+damping_ratio = 0.4
+[run]
+speed_kmh = 20.0
+duration_s = 1.0
+timestep_s = 0.002
+[[obstacle]]
+kind = "log"
+at_m = 0.5
+diameter_m = 0.4
+"#;
+
+/// The 2 × 10 grid: two log diameters (outer) × ten speeds (inner).
+const GRID: [&str; 4] = [
+    "--set",
+    "obstacle.0.diameter_m=0.1,0.3",
+    "--set",
+    "run.speed_kmh=4:22:2",
+];
+
+fn halfcar(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_halfcar"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn ok(out: &Output) -> String {
+    assert!(
+        out.status.success(),
+        "exit {:?}: {}",
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout.clone()).expect("UTF-8 CSV")
+}
+
+struct Fixture {
+    dir: tempfile::TempDir,
+    scene: PathBuf,
+}
+
+impl Fixture {
+    fn new() -> Fixture {
+        let dir = tempfile::tempdir().unwrap();
+        let scene = dir.path().join("log.toml");
+        std::fs::write(&scene, SHORT_LOG).unwrap();
+        Fixture { dir, scene }
+    }
+
+    fn path(&self, name: &str) -> PathBuf {
+        self.dir.path().join(name)
+    }
+
+    /// `halfcar sweep SCENE GRID extra…`, CSV on stdout.
+    fn sweep(&self, extra: &[&str]) -> Output {
+        let mut args = vec!["sweep", self.scene.to_str().unwrap()];
+        args.extend(GRID);
+        args.extend(extra);
+        halfcar(&args)
+    }
+}
+
+/// Parses a CSV into its header and rows of numbers.
+fn parse(csv: &str) -> (Vec<String>, Vec<Vec<f64>>) {
+    let mut lines = csv.lines();
+    let header = lines
+        .next()
+        .expect("a header")
+        .split(',')
+        .map(String::from)
+        .collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|v| v.parse().expect("a number")).collect())
+        .collect();
+    (header, rows)
+}
+
+fn column(header: &[String], rows: &[Vec<f64>], name: &str) -> Vec<f64> {
+    let k = header
+        .iter()
+        .position(|h| h == name)
+        .unwrap_or_else(|| panic!("no column {name} in {header:?}"));
+    rows.iter().map(|r| r[k]).collect()
+}
+
+#[test]
+fn grid_of_two_by_ten_end_to_end() {
+    let f = Fixture::new();
+    let csv_path = f.path("sweep.csv");
+    let out = f.sweep(&["--csv", csv_path.to_str().unwrap()]);
+    assert!(ok(&out).is_empty(), "with --csv nothing goes to stdout");
+    let (header, rows) = parse(&std::fs::read_to_string(&csv_path).unwrap());
+    assert_eq!(
+        &header[..4],
+        &[
+            "obstacle.0.diameter_m",
+            "run.speed_kmh",
+            "nrmse_heave",
+            "nrmse_pitch"
+        ]
+    );
+    for name in [
+        "engine_peak_heave_m",
+        "linear_peak_pitch_rad",
+        "lift_off_duration_s",
+        "max_lift_off_gap_m",
+        "linear_valid",
+        "diverged",
+        "step_cost_us",
+    ] {
+        assert!(header.iter().any(|h| h == name), "{name} in {header:?}");
+    }
+    assert_eq!(rows.len(), 20);
+    assert!(rows.iter().all(|r| r.len() == header.len()));
+
+    // First key outermost: diameter changes slowest.
+    let diameter = column(&header, &rows, "obstacle.0.diameter_m");
+    let speed = column(&header, &rows, "run.speed_kmh");
+    let speeds: Vec<f64> = (0..10).map(|i| 4.0 + 2.0 * i as f64).collect();
+    assert_eq!(&diameter[..10], &[0.1; 10]);
+    assert_eq!(&diameter[10..], &[0.3; 10]);
+    assert_eq!(&speed[..10], &speeds[..]);
+    assert_eq!(&speed[10..], &speeds[..]);
+
+    let valid = column(&header, &rows, "linear_valid");
+    assert!(valid.iter().all(|&v| v == 0.0 || v == 1.0));
+    assert!(column(&header, &rows, "diverged").iter().all(|&v| v == 0.0));
+    assert!(column(&header, &rows, "step_cost_us")
+        .iter()
+        .all(|&v| v > 0.0));
+    let steps = column(&header, &rows, "steps");
+    assert!(steps.iter().all(|&s| s == 500.0), "1 s at 2 ms: {steps:?}");
+
+    // Content: the 30 cm log throws the wheels off at speed, far more than at walking pace,
+    // and more than the 10 cm log does; the linear model is not valid once they fly.
+    let lift = column(&header, &rows, "lift_off_duration_s");
+    let gap = column(&header, &rows, "max_lift_off_gap_m");
+    let (small, big) = (&gap[..10], &gap[10..]);
+    assert!(big[9] > 0.3, "30 cm log at 22 km/h: wheel gap {} m", big[9]);
+    assert!(
+        big[0] < 0.1 * big[9],
+        "gap at 4 km/h {} vs 22 km/h {}",
+        big[0],
+        big[9]
+    );
+    assert!(
+        lift[19] > lift[10] + 0.5,
+        "lift-off time grows with speed: {lift:?}"
+    );
+    for i in 0..10 {
+        assert!(
+            big[i] >= small[i],
+            "bigger log, bigger gap at {} km/h",
+            speeds[i]
+        );
+    }
+    for k in 0..20 {
+        if gap[k] > 0.01 {
+            assert_eq!(valid[k], 0.0, "row {k}: airborne yet judged valid");
+        }
+    }
+    let nrmse = column(&header, &rows, "nrmse_pitch");
+    assert!(
+        nrmse[19] > 10.0 * nrmse[10],
+        "NRMSE grows with speed: {nrmse:?}"
+    );
+}
+
+#[test]
+fn same_csv_with_one_thread_and_two() {
+    let f = Fixture::new();
+    let one = ok(&f.sweep(&["--threads", "1", "--no-timing"]));
+    let two = ok(&f.sweep(&["--threads", "2", "--no-timing"]));
+    assert_eq!(one, two);
+    let (header, rows) = parse(&one);
+    assert!(!header.iter().any(|h| h == "step_cost_us"));
+    assert_eq!(rows.len(), 20);
+}
+
+#[test]
+fn shards_concatenate_to_the_whole_sweep() {
+    let f = Fixture::new();
+    let whole = ok(&f.sweep(&["--no-timing"]));
+    let mut joined = String::new();
+    let mut sizes = Vec::new();
+    for i in 1..=3 {
+        let shard = format!("{i}/3");
+        let part = ok(&f.sweep(&["--no-timing", "--shard", &shard]));
+        let mut lines = part.lines();
+        let header = lines.next().unwrap();
+        if i == 1 {
+            joined.push_str(header);
+            joined.push('\n');
+        } else {
+            assert_eq!(header, whole.lines().next().unwrap());
+        }
+        let body: Vec<&str> = lines.collect();
+        sizes.push(body.len());
+        for l in body {
+            joined.push_str(l);
+            joined.push('\n');
+        }
+    }
+    assert_eq!(sizes, vec![6, 7, 7]);
+    assert_eq!(joined, whole);
+}
+
+#[test]
+fn plots_the_validity_map_and_a_line() {
+    let f = Fixture::new();
+    let map = f.path("map.png");
+    ok(&f.sweep(&[
+        "--no-timing",
+        "--plot",
+        map.to_str().unwrap(),
+        "--metric",
+        "max_lift_off_gap_m",
+    ]));
+    let png = std::fs::read(&map).unwrap();
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+    let line = f.path("line.svg");
+    let out = halfcar(&[
+        "sweep",
+        f.scene.to_str().unwrap(),
+        "--set",
+        "run.speed_kmh=4:12:4",
+        "--plot",
+        line.to_str().unwrap(),
+    ]);
+    ok(&out);
+    let svg = std::fs::read_to_string(&line).unwrap();
+    assert!(
+        svg.contains("run.speed_kmh (km/h)"),
+        "axis label with the unit"
+    );
+    assert!(svg.contains("short log sweep"), "title with the scene name");
+}
+
+/// Runs a sweep that must be refused before any point runs: exit 2, nothing on stdout, no
+/// CSV written, and the message naming each of `words`.
+fn refused(f: &Fixture, set: &[&str], words: &[&str]) {
+    let csv = f.path("refused.csv");
+    let mut args = vec!["sweep", f.scene.to_str().unwrap()];
+    for s in set {
+        args.push("--set");
+        args.push(s);
+    }
+    args.extend(["--csv", csv.to_str().unwrap()]);
+    let out = halfcar(&args);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{set:?}: {err}");
+    assert!(out.stdout.is_empty(), "{set:?}");
+    assert!(!csv.exists(), "{set:?}: no work, no output");
+    assert!(!err.contains("points in"), "{set:?}: no point ran: {err}");
+    for w in words {
+        assert!(err.contains(w), "{set:?}: `{w}` not in: {err}");
+    }
+}
+
+#[test]
+fn bad_set_input_is_refused_before_any_work() {
+    let f = Fixture::new();
+    let speeds = "run.speed_kmh=4:22:2";
+    // Unknown key, with a suggestion.
+    refused(
+        &f,
+        &[speeds, "vehicle.front.stifness_n_per_m=9000:10000:500"],
+        &["vehicle.front.stifness_n_per_m", "stiffness_n_per_m"],
+    );
+    refused(&f, &["vehicle.seat_height_m=1"], &["vehicle.seat_height_m"]);
+    refused(&f, &["obstacle.2.diameter_m=0.1"], &["obstacle.2"]);
+    refused(&f, &["name=1"], &["name", "not a number"]);
+    // Steps of zero and of the wrong sign.
+    refused(
+        &f,
+        &["run.speed_kmh=5:10:0"],
+        &["run.speed_kmh", "5:10:0", "step is 0"],
+    );
+    refused(
+        &f,
+        &["run.speed_kmh=10:5:1"],
+        &["run.speed_kmh", "10:5:1", "step of -1"],
+    );
+    // Out of range, found at a later point of the grid (the mass is the inner axis).
+    refused(
+        &f,
+        &[speeds, "vehicle.mass_kg=100,-10"],
+        &["vehicle.mass_kg=-10", "out of range", "> 0"],
+    );
+    refused(
+        &f,
+        &["vehicle.front.damping_ratio=0.4,-0.2"],
+        &["vehicle.front.damping_ratio", "-0.2"],
+    );
+    // Malformed.
+    for (bad, why) in [
+        ("run.speed_kmh", "no `=`"),
+        ("run.speed_kmh=", "no values"),
+        ("run.speed_kmh=5:10", "three parts"),
+        ("run.speed_kmh=a:10:1", "`a` is not a number"),
+        ("run.speed_kmh=5,x", "`x` is not a number"),
+    ] {
+        refused(&f, &[bad], &[bad, why]);
+    }
+    // The same key twice; both damping keys of one axle.
+    refused(
+        &f,
+        &[speeds, "run.speed_kmh=1,2"],
+        &["run.speed_kmh", "twice"],
+    );
+    refused(
+        &f,
+        &[
+            "vehicle.rear.damping_ratio=0.3,0.4",
+            "vehicle.rear.damping_ns_per_m=500,600",
+        ],
+        &[
+            "vehicle.rear.damping_ratio",
+            "vehicle.rear.damping_ns_per_m",
+        ],
+    );
+    // Other arguments.
+    let out = f.sweep(&["--shard", "4/3"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--shard `4/3`"));
+    let out = f.sweep(&["--metric", "nrmse_pich"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("nrmse_pitch"));
+}
+
+fn scene_path() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/baja-log.toml")
+}
+
+#[test]
+fn each_point_is_the_scene_with_its_values_set() {
+    let text = std::fs::read_to_string(scene_path()).unwrap();
+    let axes = vec![
+        Axis::parse("vehicle.front.damping_ns_per_m=400,600").unwrap(),
+        Axis::parse("run.speed_kmh=5:15:5").unwrap(),
+    ];
+    let sweep = Sweep::new(&text, &scene_path(), axes).unwrap();
+    assert_eq!(sweep.len(), 6);
+    assert_eq!(sweep.values(4), vec![600.0, 10.0]);
+    let scene = sweep.scene(4).unwrap();
+    // damping_ratio was dropped for the front axle and kept for the rear.
+    assert_eq!(scene.vehicle.front.damping_ns_per_m, 600.0);
+    let base = Scene::load(scene_path()).unwrap();
+    assert_eq!(scene.vehicle.rear, base.vehicle.rear);
+    assert_eq!(scene.run.speed_kmh, 10.0);
+    assert_eq!(scene.obstacles, base.obstacles);
+
+    // A sweep row is the same comparison as `compare` run on that scene by hand.
+    let text = SHORT_LOG
+        .replace("speed_kmh = 20.0", "speed_kmh = 1.0")
+        .replace("duration_s = 1.0", "duration_s = 0.6");
+    let sweep = Sweep::new(
+        &text,
+        Path::new("short.toml"),
+        vec![Axis::parse("run.speed_kmh=15").unwrap()],
+    )
+    .unwrap();
+    let results = sweep.run(0..1, &CompareOptions::default(), &|| {});
+    let by_hand = compare(&sweep.scene(0).unwrap(), &CompareOptions::default()).unwrap();
+    let row = &results.rows[0];
+    assert_eq!(row.metric("nrmse_pitch"), Some(by_hand.metrics.nrmse_pitch));
+    assert_eq!(
+        row.metric("max_lift_off_gap_m"),
+        Some(by_hand.metrics.max_lift_off_gap_m)
+    );
+    assert_eq!(sweep.scene(0).unwrap().run.speed_kmh, 15.0);
+}
+
+#[test]
+fn library_errors_name_the_point() {
+    let text = std::fs::read_to_string(scene_path()).unwrap();
+    let e = Sweep::new(
+        &text,
+        &scene_path(),
+        vec![
+            Axis::parse("run.speed_kmh=10,20").unwrap(),
+            Axis::parse("run.timestep_s=0.001,0").unwrap(),
+        ],
+    )
+    .unwrap_err();
+    let SweepError::Point { assignment, error } = &e else {
+        panic!("{e}")
+    };
+    assert_eq!(assignment, "run.speed_kmh=10, run.timestep_s=0");
+    assert!(error.contains("run.timestep_s"), "{error}");
+    assert_eq!(Shard::parse("3/3").unwrap().range(20), 13..20);
+}
