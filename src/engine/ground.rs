@@ -5,9 +5,10 @@
 //!
 //! - the *level* (flat ground, raised by steps and ramps, lowered inside potholes) as
 //!   cuboids whose tops are the level, so steps and pothole walls are exact vertical faces;
-//! - each smooth profile (bump, washboard, ramp, the pulse's half sine) as a heightfield over
-//!   its extent, standing on the level at its start, with `FIX_INTERNAL_EDGES` so a wheel
-//!   feels no ghost bumps at triangle seams;
+//! - each smooth profile (bump, washboard, ramp, the pulse's half sine, a sampled profile) as
+//!   a heightfield over its extent, standing on the level at its start, with
+//!   `FIX_INTERNAL_EDGES` so a wheel feels no ghost bumps at triangle seams; under a sampled
+//!   profile that dips below the level, the level cuboid is lowered out of its way;
 //! - each log as a cylinder lying across the track (axis along z), resting on the level.
 //!
 //! A smooth profile that overlaps a step or a pothole stands on the level at its start; the
@@ -43,6 +44,23 @@ pub fn level_m(road: &Road, s_m: f64) -> f64 {
         .sum()
 }
 
+/// How far below the level a sampled profile (random road, measured profile) covering
+/// `s_m` reaches, m (≥ 0, with a 1 mm margin when it dips at all): the level cuboid under it
+/// is lowered by this much, so that the profile's heightfield, not the cuboid, is the road.
+fn sampled_depth_m(road: &Road, s_m: f64) -> f64 {
+    road.shapes
+        .iter()
+        .filter_map(|shape| match shape {
+            Shape::Samples { heights, .. } => {
+                let (a, b) = shape.extent_s_m();
+                let low = heights.iter().fold(0.0f64, |m, &h| m.min(h));
+                (s_m > a && s_m < b && low < 0.0).then_some(1e-3 - low)
+            }
+            _ => None,
+        })
+        .sum()
+}
+
 /// Height of the road's profile (everything but logs: level plus smooth profiles) at `s_m`, m.
 pub fn profile_m(road: &Road, s_m: f64) -> f64 {
     road.shapes
@@ -74,6 +92,11 @@ pub fn colliders(road: &Road, x_min: f64, x_max: f64, friction: f32) -> Vec<Coll
                 length_m,
                 ..
             } => cuts.push(start_s_m + length_m),
+            Shape::Samples { .. } => {
+                let (a, b) = shape.extent_s_m();
+                cuts.push(a);
+                cuts.push(b);
+            }
             _ => {}
         }
     }
@@ -87,7 +110,7 @@ pub fn colliders(road: &Road, x_min: f64, x_max: f64, friction: f32) -> Vec<Coll
         if b - a <= 0.0 {
             continue;
         }
-        let level = level_m(road, 0.5 * (a + b));
+        let level = level_m(road, 0.5 * (a + b)) - sampled_depth_m(road, 0.5 * (a + b));
         match pieces.last_mut() {
             Some(last) if last.2 == level && last.1 == a => last.1 = b,
             _ => pieces.push((a, b, level)),
@@ -117,6 +140,7 @@ pub fn colliders(road: &Road, x_min: f64, x_max: f64, friction: f32) -> Vec<Coll
                 | Shape::HalfSine { .. }
                 | Shape::Washboard { .. }
                 | Shape::Ramp { .. }
+                | Shape::Samples { .. }
         );
         if !smooth || end <= start {
             continue;

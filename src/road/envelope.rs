@@ -105,7 +105,7 @@ impl Envelope {
                         breakpoints.push(b);
                     }
                     extents.push((a, b));
-                    profile.push(*shape);
+                    profile.push(shape.clone());
                 }
             }
         }

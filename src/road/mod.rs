@@ -8,11 +8,13 @@
 //! gives the same front input ([`Shape::from_obstacle`]).
 
 pub mod envelope;
+pub mod random;
 
 use crate::scene::{Obstacle, Scene};
+use std::sync::Arc;
 
 /// One obstacle as geometry along the track.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum Shape {
     /// A solid circle (the log's cross-section) of `radius_m`, centre at (`centre_s_m`, radius).
     Circle { centre_s_m: f64, radius_m: f64 },
@@ -28,6 +30,9 @@ pub enum Shape {
     Ramp { start_s_m: f64, height_m: f64, length_m: f64 },
     /// `count` waves A·(1 − cos 2π(s − start)/λ).
     Washboard { start_s_m: f64, amplitude_m: f64, wavelength_m: f64, count: u32 },
+    /// A sampled profile: `heights[j]` at `start_s_m + j·dx_m`, linear between samples, 0
+    /// outside (random roads and measured profiles).
+    Samples { start_s_m: f64, dx_m: f64, heights: Arc<[f64]> },
 }
 
 impl Shape {
@@ -64,6 +69,14 @@ impl Shape {
                 wavelength_m,
                 count,
             },
+            Obstacle::Random { at_m, length_m, class_k, seed } => {
+                let (dx_m, heights) = random::random_road(class_k, length_m, seed);
+                Shape::Samples {
+                    start_s_m: at_m,
+                    dx_m,
+                    heights,
+                }
+            }
             Obstacle::Pulse { amplitude_m, omega_rad_s, start_s, .. } => {
                 if speed_m_s <= 0.0 {
                     return None;
@@ -89,6 +102,9 @@ impl Shape {
             Shape::Step { start_s_m, .. } => (start_s_m, start_s_m),
             Shape::Washboard { start_s_m, wavelength_m, count, .. } => {
                 (start_s_m, start_s_m + wavelength_m * count as f64)
+            }
+            Shape::Samples { start_s_m, dx_m, ref heights } => {
+                (start_s_m, start_s_m + dx_m * heights.len().saturating_sub(1) as f64)
             }
         }
     }
@@ -152,6 +168,20 @@ impl Shape {
                     amplitude_m * (1.0 - (TAU * u / wavelength_m).cos())
                 } else {
                     0.0
+                }
+            }
+            Shape::Samples { start_s_m, dx_m, ref heights } => {
+                let u = (s_m - start_s_m) / dx_m;
+                let last = heights.len().saturating_sub(1);
+                if !(u >= 0.0 && u <= last as f64) || heights.is_empty() {
+                    return 0.0;
+                }
+                let j = (u.floor() as usize).min(last.saturating_sub(1));
+                let f = u - j as f64;
+                if last == 0 {
+                    heights[0]
+                } else {
+                    heights[j] + f * (heights[j + 1] - heights[j])
                 }
             }
         }

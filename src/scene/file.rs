@@ -79,6 +79,8 @@ pub struct ObstacleFile {
     pub omega_rad_s: Option<f64>,
     pub start_s: Option<f64>,
     pub rear_lag_s: Option<f64>,
+    pub class: Option<String>,
+    pub seed: Option<i64>,
 }
 
 /// `[engine]`: settings of the Rapier model only.

@@ -95,6 +95,9 @@ pub enum Obstacle {
     /// The paper's input, prescribed at the wheel centres: A·sin(ω(t − start)) for
     /// 0 ≤ t − start ≤ π/ω at the front, the same `rear_lag_s` later at the rear.
     Pulse { amplitude_m: f64, omega_rad_s: f64, start_s: f64, rear_lag_s: f64 },
+    /// An ISO 8608 random road of `length_m` from `at_m`, of class `class_k` (1 = A … 8 = H),
+    /// generated for `seed` ([`crate::road::random`]).
+    Random { at_m: f64, length_m: f64, class_k: u8, seed: u64 },
 }
 
 impl Obstacle {
@@ -108,6 +111,7 @@ impl Obstacle {
             Obstacle::Ramp { .. } => "ramp",
             Obstacle::Washboard { .. } => "washboard",
             Obstacle::Pulse { .. } => "pulse",
+            Obstacle::Random { .. } => "random",
         }
     }
 }

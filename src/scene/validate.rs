@@ -25,6 +25,7 @@ const OBSTACLE_KEYS: &[(&str, &[&str])] = &[
         "pulse",
         &["amplitude_m", "omega_rad_s", "start_s", "rear_lag_s"],
     ),
+    ("random", &["at_m", "length_m", "class", "seed"]),
 ];
 
 /// A bound on a number.
@@ -240,6 +241,8 @@ fn present_keys(o: &ObstacleFile) -> Vec<&'static str> {
     add("omega_rad_s", o.omega_rad_s.is_some());
     add("start_s", o.start_s.is_some());
     add("rear_lag_s", o.rear_lag_s.is_some());
+    add("class", o.class.is_some());
+    add("seed", o.seed.is_some());
     keys
 }
 
@@ -352,6 +355,51 @@ fn obstacle(
                 omega_rad_s: need("omega_rad_s", o.omega_rad_s, Bound::Positive)?,
                 start_s: need("start_s", o.start_s, Bound::NonNegative)?,
                 rear_lag_s,
+            }
+        }
+        "random" => {
+            use crate::road::random::{grid_intervals, CLASSES, MAX_DX_M, MAX_SAMPLES};
+            let length_m = need("length_m", o.length_m, Bound::Positive)?;
+            if grid_intervals(length_m) >= MAX_SAMPLES && length_m / MAX_SAMPLES as f64 > MAX_DX_M
+            {
+                return Err(SceneError::OutOfRange {
+                    key: format!("obstacle.{index}.length_m"),
+                    value: length_m,
+                    allowed: format!("> 0 and <= {} m", MAX_SAMPLES as f64 * MAX_DX_M),
+                });
+            }
+            let letters: Vec<String> = CLASSES.iter().map(|c| format!("\"{c}\"")).collect();
+            let class = o.class.as_deref().ok_or_else(|| SceneError::MissingObstacleKey {
+                index,
+                kind,
+                key: "class",
+                allowed: allowed_words.clone(),
+            })?;
+            let class_k = CLASSES
+                .iter()
+                .position(|c| class.len() == 1 && class.starts_with(*c))
+                .ok_or_else(|| SceneError::BadChoice {
+                    key: format!("obstacle.{index}.class"),
+                    value: class.to_string(),
+                    allowed: letters.join(", "),
+                })? as u8
+                + 1;
+            let seed = match o.seed {
+                None => 0,
+                Some(s) if s >= 0 => s as u64,
+                Some(s) => {
+                    return Err(SceneError::OutOfRange {
+                        key: format!("obstacle.{index}.seed"),
+                        value: s as f64,
+                        allowed: "an integer >= 0".into(),
+                    })
+                }
+            };
+            Obstacle::Random {
+                at_m: at()?,
+                length_m,
+                class_k,
+                seed,
             }
         }
         _ => unreachable!("kind comes from OBSTACLE_KEYS"),
