@@ -31,7 +31,8 @@
 //! - [`plot`]: PNG/SVG figures;
 //! - [`output`]: atomic file output and CSV tables;
 //! - [`record`]: MCAP recordings of engine runs for Foxglove;
-//! - [`sweep`]: parameter sweeps over scene values, in parallel, and the validity map.
+//! - [`sweep`]: parameter sweeps over scene values, in parallel, and the validity map;
+//! - [`report`]: the self-contained HTML design report.
 
 pub mod comfort;
 pub mod compare;
@@ -41,6 +42,7 @@ pub mod linear;
 pub mod output;
 pub mod plot;
 pub mod record;
+pub mod report;
 pub mod road;
 pub mod scene;
 pub mod sweep;

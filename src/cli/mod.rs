@@ -4,6 +4,7 @@
 mod compare;
 mod linear;
 mod modes;
+mod report;
 mod run;
 mod sweep;
 
@@ -31,6 +32,8 @@ enum Command {
     Compare(compare::Args),
     /// Compare the scene over a grid of values (parallel), with the validity map.
     Sweep(sweep::Args),
+    /// Write the design report (one self-contained HTML file) for a scene.
+    Report(report::Args),
 }
 
 /// Bad command-line input discovered after parsing (exit code 2).
@@ -54,6 +57,7 @@ pub fn run() -> i32 {
         Command::Run(a) => run::run(a),
         Command::Compare(a) => compare::run(a),
         Command::Sweep(a) => sweep::run(a),
+        Command::Report(a) => report::run(a),
     };
     match result {
         Ok(()) => 0,

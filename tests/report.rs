@@ -1,0 +1,192 @@
+//! `halfcar report SCENE --out DIR` on the paper's scene (the real binary): the file, its
+//! sections, and every embedded image a valid PNG.
+
+use std::path::Path;
+use std::process::Command;
+
+fn halfcar() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_halfcar"))
+}
+
+fn base64_decode(s: &str) -> Vec<u8> {
+    let value = |c: u8| -> u32 {
+        match c {
+            b'A'..=b'Z' => (c - b'A') as u32,
+            b'a'..=b'z' => (c - b'a') as u32 + 26,
+            b'0'..=b'9' => (c - b'0') as u32 + 52,
+            b'+' => 62,
+            b'/' => 63,
+            _ => panic!("not base64: {c}"),
+        }
+    };
+    let bytes = s.as_bytes();
+    assert_eq!(bytes.len() % 4, 0, "base64 length");
+    let mut out = Vec::new();
+    for q in bytes.chunks(4) {
+        let pad = q.iter().filter(|&&c| c == b'=').count();
+        let n = q.iter().take(4 - pad).fold(0u32, |n, &c| n << 6 | value(c)) << (6 * pad);
+        let b = [(n >> 16) as u8, (n >> 8) as u8, n as u8];
+        out.extend_from_slice(&b[..3 - pad]);
+    }
+    out
+}
+
+fn crc32(data: &[u8]) -> u32 {
+    let mut crc = 0xFFFF_FFFFu32;
+    for &b in data {
+        crc ^= b as u32;
+        for _ in 0..8 {
+            crc = if crc & 1 != 0 {
+                (crc >> 1) ^ 0xEDB8_8320
+            } else {
+                crc >> 1
+            };
+        }
+    }
+    !crc
+}
+
+/// Checks the PNG signature, that IHDR comes first with a sane size, that every chunk's CRC
+/// is right, and that the file ends with IEND. Returns (width, height).
+fn check_png(png: &[u8]) -> (u32, u32) {
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "PNG signature");
+    let mut at = 8;
+    let mut first = true;
+    let mut size = (0, 0);
+    let mut idat = 0;
+    loop {
+        let len = u32::from_be_bytes(png[at..at + 4].try_into().unwrap()) as usize;
+        let kind = &png[at + 4..at + 8];
+        let data = &png[at + 8..at + 8 + len];
+        let crc = u32::from_be_bytes(png[at + 8 + len..at + 12 + len].try_into().unwrap());
+        assert_eq!(crc, crc32(&png[at + 4..at + 8 + len]), "CRC of {kind:?}");
+        if first {
+            assert_eq!(kind, b"IHDR");
+            assert_eq!(len, 13);
+            let w = u32::from_be_bytes(data[0..4].try_into().unwrap());
+            let h = u32::from_be_bytes(data[4..8].try_into().unwrap());
+            assert!(w >= 400 && h >= 200 && w <= 4000 && h <= 4000, "{w}x{h}");
+            size = (w, h);
+            first = false;
+        }
+        if kind == b"IDAT" {
+            idat += len;
+        }
+        at += 12 + len;
+        if kind == b"IEND" {
+            break;
+        }
+    }
+    assert_eq!(at, png.len(), "nothing after IEND");
+    assert!(idat > 1000, "image data present");
+    size
+}
+
+#[test]
+fn report_on_the_paper_scene_has_its_sections_and_valid_embedded_pngs() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("rep");
+    let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/baja-paper.toml");
+    let run = halfcar()
+        .args([
+            "report",
+            scene.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .args(["--comfort-duration-s", "8"])
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let path = out.join("report.html");
+    let html = std::fs::read_to_string(&path).unwrap();
+    // Only the report is left in the directory (no temporary figure files).
+    let names: Vec<String> = std::fs::read_dir(&out)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(names, vec!["report.html".to_string()]);
+    for (id, title) in halfcar::report::SECTIONS {
+        assert!(
+            html.contains(&format!("<h2 id=\"{id}\">{title}</h2>")),
+            "section {id}"
+        );
+    }
+    for needle in [
+        "Baja UFMA half car",
+        "2.0234",  // pitch mode, Hz (DESIGN.md: 2.023)
+        "2.7646",  // bounce mode, Hz (2.765)
+        "Merling", // criteria sources
+        "Samant",
+        "The citation fits the time to the first peak, not settling.",
+        "weighted RMS a<sub>w</sub>",
+        "vibration dose value",
+        "ISO 2631-1 Annex C",
+        "The linear model is not valid for this scene",
+    ] {
+        assert!(html.contains(needle), "missing {needle:?}");
+    }
+    assert!(
+        !html.contains("src=\"http") && !html.contains("src=\"file"),
+        "self-contained"
+    );
+    let mut images = 0;
+    for part in html.split("<img ").skip(1) {
+        let src = part.split("src=\"").nth(1).expect("img has a src");
+        let src = &src[..src.find('"').unwrap()];
+        let data = src
+            .strip_prefix("data:image/png;base64,")
+            .unwrap_or_else(|| panic!("not an embedded PNG: {}", &src[..src.len().min(40)]));
+        let (w, h) = check_png(&base64_decode(data));
+        assert!(w > 0 && h > 0);
+        images += 1;
+    }
+    // Mode shapes, road input, engine vs linear, FRF, comfort.
+    assert_eq!(images, 5);
+}
+
+#[test]
+fn base64_encoder_matches_rfc_4648_vectors() {
+    for (input, expected) in [
+        ("", ""),
+        ("f", "Zg=="),
+        ("fo", "Zm8="),
+        ("foo", "Zm9v"),
+        ("foob", "Zm9vYg=="),
+        ("fooba", "Zm9vYmE="),
+        ("foobar", "Zm9vYmFy"),
+    ] {
+        assert_eq!(halfcar::report::base64(input.as_bytes()), expected);
+        assert_eq!(base64_decode(expected), input.as_bytes());
+    }
+}
+
+#[test]
+fn report_usage_errors_exit_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/baja-paper.toml");
+    let out = dir.path().to_str().unwrap();
+    let bad = halfcar()
+        .args([
+            "report",
+            scene.to_str().unwrap(),
+            "--out",
+            out,
+            "--road-class",
+            "Q",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--road-class"));
+    let missing = halfcar()
+        .args(["report", "no-such-scene.toml", "--out", out])
+        .output()
+        .unwrap();
+    assert_eq!(missing.status.code(), Some(2));
+    assert!(!dir.path().join("report.html").exists());
+}
