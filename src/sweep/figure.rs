@@ -383,7 +383,7 @@ impl SweepFigure<'_> {
         let font = ("sans-serif", 14).into_font();
         let rows: [(&str, u8); 4] = [
             ("linear model valid: boundary", 0),
-            ("white dot: linear_valid", 1),
+            ("white dot: linear model valid", 1),
             ("a wheel lifts off > 1 mm", 2),
             ("NaN / diverged", 3),
         ];

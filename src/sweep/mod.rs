@@ -714,8 +714,9 @@ impl PointMetrics {
             linear_settle_time_s: m.linear.settle_time_s.unwrap_or(f64::NAN),
             max_pitch_deg: m.max_pitch_deg,
             lift_off_count: m.lift_off.len() as f64,
-            lift_off_duration_s: m.lift_off_duration_s,
-            max_lift_off_gap_m: m.max_lift_off_gap_m,
+            // `+ 0.0` turns the −0 of an empty sum into 0.
+            lift_off_duration_s: m.lift_off_duration_s + 0.0,
+            max_lift_off_gap_m: m.max_lift_off_gap_m + 0.0,
             linear_valid: if m.linear_valid { 1.0 } else { 0.0 },
             steps: c.engine.steps as f64,
             step_cost_us: c.engine.step_cost_us,

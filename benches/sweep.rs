@@ -1,0 +1,54 @@
+//! Sweep throughput: points per second of `Sweep::run` on rayon pools of 1 and 2 threads.
+//! Parallel efficiency = (points/s on 2) / (2 × points/s on 1); the target is ≥ 90 % on a
+//! 2-core machine.
+//!
+//! The sweep is the paper's car over the 40 cm log (scenes/baja-log.toml) shortened to 1 s at
+//! a 1 ms step, 8 speeds from 6 to 20 km/h: each point a full `compare` (engine run plus two
+//! linear solves). Criterion reports throughput in points per second (elements = points).
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use halfcar::compare::CompareOptions;
+use halfcar::sweep::{Axis, Sweep};
+use std::path::Path;
+use std::time::Duration;
+
+fn sweep() -> Sweep {
+    let path = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/baja-log.toml"));
+    let text = std::fs::read_to_string(path)
+        .expect("scenes/baja-log.toml reads")
+        .replace("duration_s = 3.0", "duration_s = 1.0")
+        .replace("at_m = 2.0", "at_m = 0.5");
+    let axes = vec![Axis::parse("run.speed_kmh=6:20:2").expect("a valid axis")];
+    Sweep::new(&text, path, axes).expect("every point is valid")
+}
+
+fn throughput(c: &mut Criterion) {
+    let sweep = sweep();
+    let options = CompareOptions::default();
+    let mut group = c.benchmark_group("sweep");
+    group.sample_size(10);
+    group.throughput(Throughput::Elements(sweep.len() as u64));
+    for threads in [1usize, 2] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("the pool starts");
+        group.bench_with_input(BenchmarkId::new("threads", threads), &threads, |b, _| {
+            b.iter(|| {
+                let results = pool.install(|| sweep.run(0..sweep.len(), &options, &|| {}));
+                assert_eq!(results.diverged(), 0);
+                std::hint::black_box(results)
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default()
+        .warm_up_time(Duration::from_secs(1))
+        .measurement_time(Duration::from_secs(3));
+    targets = throughput
+}
+criterion_main!(benches);
