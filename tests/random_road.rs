@@ -222,3 +222,112 @@ fn bad_random_obstacles_are_refused_with_the_key() {
         .to_string();
     assert!(msg.contains("class"), "{msg}");
 }
+
+// ---- `profile`: a measured road from a CSV (src/road/profile.rs) ----
+
+fn profile_scene(dir: &Path, csv: &str, obstacle: &str) -> std::path::PathBuf {
+    std::fs::create_dir_all(dir.join("roads")).unwrap();
+    std::fs::write(dir.join("roads/measured.csv"), csv).unwrap();
+    let text = SCENE.replace(
+        "kind = \"random\"\nat_m = 1.0\nlength_m = 20.0\nclass = \"C\"\nseed = 11\n",
+        obstacle,
+    );
+    assert_ne!(text, SCENE);
+    let path = dir.join("scene.toml");
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn a_profile_csv_is_read_relative_to_the_scene_and_becomes_the_road() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv =
+        "# measured with a level\nx_m,height_m\n0.0,0.0\n0.5,0.02\n1.0,0.05\n1.5,0.02\n2.0,0.0\n";
+    let path = profile_scene(
+        dir.path(),
+        csv,
+        "kind = \"profile\"\nat_m = 3.0\nfile = \"roads/measured.csv\"\n",
+    );
+    let scene = Scene::load(&path).unwrap();
+    let Obstacle::Profile {
+        at_m,
+        dx_m,
+        heights,
+        ..
+    } = &scene.obstacles[0]
+    else {
+        panic!("{:?}", scene.obstacles[0]);
+    };
+    assert_eq!(*at_m, 3.0);
+    // 0.5 m rows resampled at 0.01 m: every row is a grid point.
+    assert!((dx_m - 0.01).abs() < 1e-12 && heights.len() == 201);
+    let road = Road::from_scene(&scene);
+    for (x, h) in [
+        (0.0, 0.0),
+        (0.5, 0.02),
+        (1.0, 0.05),
+        (1.25, 0.035),
+        (2.0, 0.0),
+    ] {
+        assert!(
+            (road.height_m(3.0 + x) - h).abs() < 1e-12,
+            "at {x}: {}",
+            road.height_m(3.0 + x)
+        );
+    }
+    assert_eq!(road.height_m(2.9), 0.0);
+    // Without at_m the file's x is the track position.
+    let csv2 = "2.0,0.0\n2.5,0.01\n3.0,0.0\n";
+    let path = profile_scene(
+        dir.path(),
+        csv2,
+        "kind = \"profile\"\nfile = \"roads/measured.csv\"\n",
+    );
+    let road = Road::from_scene(&Scene::load(&path).unwrap());
+    assert!((road.height_m(2.5) - 0.01).abs() < 1e-12);
+    // The linear model sees it through the envelope.
+    let r = halfcar::linear::response::respond(&Scene::load(&path).unwrap());
+    assert!(r.front_input_m.iter().any(|&h| h > 0.005));
+}
+
+#[test]
+fn bad_profile_files_name_the_file_the_line_and_the_fault() {
+    let dir = tempfile::tempdir().unwrap();
+    let obstacle = "kind = \"profile\"\nfile = \"roads/measured.csv\"\n";
+    for (csv, line, words) in [
+        (
+            "x_m,height_m\n0,0\n1,abc\n",
+            Some(3),
+            "height_m \"abc\" is not a number",
+        ),
+        ("0,0\n1,0.1\n0.5,0\n", Some(3), "does not increase"),
+        ("0,0\n1,2,3\n", Some(2), "expected two fields"),
+        ("0,0\n", None, "at least two rows"),
+        ("0,0\n1,inf\n", Some(2), "not a finite number"),
+    ] {
+        let path = profile_scene(dir.path(), csv, obstacle);
+        let msg = Scene::load(&path).unwrap_err().to_string();
+        assert!(msg.contains("measured.csv"), "{msg}");
+        assert!(msg.contains("obstacle.0.file"), "{msg}");
+        assert!(msg.contains(words), "{msg}");
+        if let Some(l) = line {
+            assert!(msg.contains(&format!("line {l}")), "{msg}");
+        }
+        // The CLI exits 2 on it.
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_halfcar"))
+            .args(["modes", path.to_str().unwrap()])
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(2), "{msg}");
+    }
+    let path = profile_scene(
+        dir.path(),
+        "0,0\n1,0\n",
+        "kind = \"profile\"\nfile = \"roads/none.csv\"\n",
+    );
+    let msg = Scene::load(&path).unwrap_err().to_string();
+    assert!(
+        msg.contains("none.csv") && msg.contains("cannot read"),
+        "{msg}"
+    );
+}

@@ -256,7 +256,23 @@ fn num(v: f64) -> String {
 }
 
 fn describe(o: &Obstacle) -> String {
+    if let Obstacle::Profile {
+        at_m,
+        file,
+        dx_m,
+        heights,
+    } = o
+    {
+        return format!(
+            "measured profile {} from {at_m} m, {:.2} m long ({} samples every {:.4} m)",
+            file.display(),
+            dx_m * heights.len().saturating_sub(1) as f64,
+            heights.len(),
+            dx_m
+        );
+    }
     match *o {
+        Obstacle::Profile { .. } => unreachable!("handled above"),
         Obstacle::Log { at_m, diameter_m } => format!("log, {diameter_m} m diameter at {at_m} m"),
         Obstacle::Bump { at_m, height_m, length_m } => {
             format!("bump (haversine), {height_m} m high, {length_m} m long, at {at_m} m")

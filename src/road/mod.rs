@@ -8,6 +8,7 @@
 //! gives the same front input ([`Shape::from_obstacle`]).
 
 pub mod envelope;
+pub mod profile;
 pub mod random;
 
 use crate::scene::{Obstacle, Scene};
@@ -39,7 +40,21 @@ impl Shape {
     /// The road geometry of an obstacle. A pulse needs the scene speed (m/s) to become a
     /// shape; at zero speed it has none and `None` is returned.
     pub fn from_obstacle(o: &Obstacle, speed_m_s: f64) -> Option<Shape> {
+        if let Obstacle::Profile {
+            at_m,
+            dx_m,
+            heights,
+            ..
+        } = o
+        {
+            return Some(Shape::Samples {
+                start_s_m: *at_m,
+                dx_m: *dx_m,
+                heights: heights.clone(),
+            });
+        }
         Some(match *o {
+            Obstacle::Profile { .. } => unreachable!("handled above"),
             Obstacle::Log { at_m, diameter_m } => Shape::Circle {
                 centre_s_m: at_m + diameter_m / 2.0,
                 radius_m: diameter_m / 2.0,

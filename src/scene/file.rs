@@ -81,6 +81,7 @@ pub struct ObstacleFile {
     pub rear_lag_s: Option<f64>,
     pub class: Option<String>,
     pub seed: Option<i64>,
+    pub file: Option<String>,
 }
 
 /// `[engine]`: settings of the Rapier model only.

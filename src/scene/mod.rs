@@ -11,7 +11,7 @@ pub mod file;
 mod validate;
 
 pub use error::{LoadError, SceneError};
-pub use validate::{validate, MAX_STEPS};
+pub use validate::{validate, validate_in, MAX_STEPS};
 
 use crate::vehicle::Vehicle;
 use std::path::{Path, PathBuf};
@@ -78,7 +78,7 @@ impl InitialState {
 
 /// An obstacle on the road. `at_m` is the distance from the front tyre's contact point at
 /// t = 0 to where the obstacle begins.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum Obstacle {
     /// A cylinder of `diameter_m` lying across the track, resting on the ground.
     Log { at_m: f64, diameter_m: f64 },
@@ -98,6 +98,10 @@ pub enum Obstacle {
     /// An ISO 8608 random road of `length_m` from `at_m`, of class `class_k` (1 = A … 8 = H),
     /// generated for `seed` ([`crate::road::random`]).
     Random { at_m: f64, length_m: f64, class_k: u8, seed: u64 },
+    /// A measured profile from a CSV of `x_m,height_m` ([`crate::road::profile`]), its first
+    /// row at `at_m`, resampled to `heights` every `dx_m`. `file` is the path as resolved
+    /// against the scene file's directory.
+    Profile { at_m: f64, file: PathBuf, dx_m: f64, heights: std::sync::Arc<[f64]> },
 }
 
 impl Obstacle {
@@ -112,6 +116,7 @@ impl Obstacle {
             Obstacle::Washboard { .. } => "washboard",
             Obstacle::Pulse { .. } => "pulse",
             Obstacle::Random { .. } => "random",
+            Obstacle::Profile { .. } => "profile",
         }
     }
 }
@@ -196,7 +201,8 @@ impl Scene {
         }
         let raw: file::SceneFile =
             toml::from_str(text).map_err(|e| wrap(SceneError::from_toml(&e, text)))?;
-        validate(&raw).map_err(wrap)
+        let base = path.parent().unwrap_or(Path::new(""));
+        validate_in(&raw, base).map_err(wrap)
     }
 }
 

@@ -4,6 +4,7 @@ use super::error::{nearest, SceneError};
 use super::file::{AxleFile, EngineFile, ObstacleFile, SceneFile};
 use super::{Drive, EngineSettings, InitialState, Obstacle, Run, Scene, WheelShape};
 use crate::vehicle::{eq7_critical_damping, Axle, Vehicle};
+use std::path::Path;
 
 /// Most steps a run may take (`duration_s / timestep_s`).
 pub const MAX_STEPS: u64 = 100_000_000;
@@ -26,6 +27,7 @@ const OBSTACLE_KEYS: &[(&str, &[&str])] = &[
         &["amplitude_m", "omega_rad_s", "start_s", "rear_lag_s"],
     ),
     ("random", &["at_m", "length_m", "class", "seed"]),
+    ("profile", &["at_m", "file"]),
 ];
 
 /// A bound on a number.
@@ -83,8 +85,15 @@ fn check_opt(
     value.map_or(Ok(default), |v| check(key, v, bound))
 }
 
-/// Checks every value of a parsed scene file and builds the [`Scene`].
+/// Checks every value of a parsed scene file and builds the [`Scene`]; profile files are
+/// looked up relative to the current directory (see [`validate_in`]).
 pub fn validate(raw: &SceneFile) -> Result<Scene, SceneError> {
+    validate_in(raw, Path::new(""))
+}
+
+/// [`validate`], with `profile` obstacles' files relative to `base_dir` (the scene file's
+/// directory).
+pub fn validate_in(raw: &SceneFile, base_dir: &Path) -> Result<Scene, SceneError> {
     let v = &raw.vehicle;
     let mass_kg = check("vehicle.mass_kg", v.mass_kg, Bound::Positive)?;
     let pitch_inertia_kg_m2 = check(
@@ -154,7 +163,7 @@ pub fn validate(raw: &SceneFile) -> Result<Scene, SceneError> {
         .obstacle
         .iter()
         .enumerate()
-        .map(|(i, o)| obstacle(i, o, &vehicle, &run))
+        .map(|(i, o)| obstacle(i, o, &vehicle, &run, base_dir))
         .collect::<Result<Vec<_>, _>>()?;
 
     let engine = engine(raw.engine.as_ref())?;
@@ -243,6 +252,7 @@ fn present_keys(o: &ObstacleFile) -> Vec<&'static str> {
     add("rear_lag_s", o.rear_lag_s.is_some());
     add("class", o.class.is_some());
     add("seed", o.seed.is_some());
+    add("file", o.file.is_some());
     keys
 }
 
@@ -251,6 +261,7 @@ fn obstacle(
     o: &ObstacleFile,
     vehicle: &Vehicle,
     run: &Run,
+    base_dir: &Path,
 ) -> Result<Obstacle, SceneError> {
     let Some(&(kind, allowed)) = OBSTACLE_KEYS.iter().find(|(k, _)| *k == o.kind) else {
         let kinds: Vec<&str> = OBSTACLE_KEYS.iter().map(|(k, _)| *k).collect();
@@ -400,6 +411,35 @@ fn obstacle(
                 length_m,
                 class_k,
                 seed,
+            }
+        }
+        "profile" => {
+            let name = o.file.as_deref().ok_or_else(|| SceneError::MissingObstacleKey {
+                index,
+                kind,
+                key: "file",
+                allowed: allowed_words.clone(),
+            })?;
+            let file = base_dir.join(name);
+            let profile = crate::road::profile::load(&file).map_err(|e| SceneError::BadChoice {
+                key: format!("obstacle.{index}.file"),
+                value: name.to_string(),
+                allowed: format!("a CSV of x_m,height_m rows, but {e}"),
+            })?;
+            let at_m = match o.at_m {
+                Some(v) => check(&format!("obstacle.{index}.at_m"), v, Bound::NonNegative)?,
+                None => {
+                    let x0 = profile.x_m[0];
+                    let key = format!("obstacle.{index}.at_m (default: the first x_m of {name})");
+                    check(&key, x0, Bound::NonNegative)?
+                }
+            };
+            let (dx_m, heights) = profile.resample();
+            Obstacle::Profile {
+                at_m,
+                file,
+                dx_m,
+                heights: heights.into(),
             }
         }
         _ => unreachable!("kind comes from OBSTACLE_KEYS"),
