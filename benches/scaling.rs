@@ -5,19 +5,22 @@
 //! Solver iterations are benched on the log in benches/step_cost.rs, not here.
 //!
 //! The engine module builds one car per world ([`halfcar::engine::Simulation`]), so the
-//! many-car world is built here with rapier directly, the same way: a chassis of the paper's
-//! mass and pitch inertia, two 2 kg ball wheels (r = 0.29 m) on joints free along the
-//! chassis' y with a force-based spring-damper motor, planar locks, sleeping off, a kinematic
-//! rig carriage holding the chassis' x at 20 km/h, 1 ms step, 4 solver iterations, 300 Hz
-//! contacts. Lanes are 2 m apart across the track (z) on one shared ground and one shared log.
-//! The one-car world of the comparison is the same builder with N = 1, so only the number
+//! many-car world is built here with rapier directly, the same way as the engine does, from
+//! the car of scenes/baja-log.toml: a chassis of the paper's mass and pitch inertia, two ball
+//! wheels on joints free along the chassis' y with a force-based spring-damper motor
+//! ([`halfcar::engine::motor_damping`]), planar locks, sleeping off, a kinematic rig carriage
+//! holding the chassis' x at 20 km/h, 1 ms step, 4 solver iterations, 300 Hz contacts. The
+//! probes of `Simulation::step` (poses, contact impulses, gaps) are left out on both sides.
+//! Lanes are 2 m apart across the track (z) on one shared ground and one shared log. The
+//! one-car world of the comparison is the same builder with N = 1, so only the number
 //! of cars per world differs.
 //!
 //! Criterion reports throughput in car-steps per second (elements = cars).
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use halfcar::engine::Simulation;
+use halfcar::engine::{motor_damping, Simulation};
 use halfcar::scene::{Obstacle, Scene};
+use halfcar::vehicle::{AxleId, GRAVITY_M_S2};
 use rapier3d::prelude::*;
 use std::time::{Duration, Instant};
 
@@ -94,39 +97,32 @@ fn per_scene(c: &mut Criterion) {
 
 // The many-car world.
 
-const MASS_KG: f32 = 103.5;
-const PITCH_INERTIA_KG_M2: f32 = 64.35;
-const L_F_M: f32 = 0.708;
-const L_R_M: f32 = 0.630;
-const K_F_N_PER_M: f32 = 9859.46;
-const K_R_N_PER_M: f32 = 18402.70;
-const C_F_NS_PER_M: f32 = 571.44;
-const C_R_NS_PER_M: f32 = 780.70;
-const WHEEL_RADIUS_M: f32 = 0.29;
-const WHEEL_MASS_KG: f32 = 2.0;
-const CG_HEIGHT_M: f32 = 0.29;
-const SPEED_M_S: f32 = 20.0 / 3.6;
-const DT_S: f32 = 0.001;
-const ITERATIONS: usize = 4;
+/// Lane spacing across the track, m.
 const LANE_M: f32 = 2.0;
-/// Steps of one run (3 s: over the log at 2 m and settled), then the world is rebuilt.
+/// Steps of one run (3 s at 1 ms: over the log at 2 m and settled), then the world is rebuilt.
 const RUN_STEPS: u64 = 3000;
-const G_M_S2: f32 = 9.81;
 
-/// A world of `cars` half cars in lanes `LANE_M` apart, over one ground and one log.
-fn many_car_world(cars: usize) -> PhysicsWorld {
+/// A world of `cars` copies of the car of `scene` (scenes/baja-log.toml: its vehicle, speed,
+/// step, solver iterations and contact softness) in lanes `LANE_M` apart, over one ground
+/// and one 40 cm log 2 m ahead, shared by every lane.
+fn many_car_world(scene: &Scene, cars: usize) -> PhysicsWorld {
+    let v = &scene.vehicle;
+    let e = &scene.engine;
+    let speed = scene.run.speed_m_s() as f32;
     let mut world = PhysicsWorld::new();
-    world.gravity = Vector::new(0.0, -G_M_S2, 0.0);
+    world.gravity = Vector::new(0.0, -(GRAVITY_M_S2 as f32), 0.0);
     let ip = &mut world.integration_parameters;
-    ip.dt = DT_S;
-    ip.num_solver_iterations = ITERATIONS;
-    ip.contact_softness = SpringCoefficients::new(300.0, 10.0);
-    ip.static_contact_softness = SpringCoefficients::new(600.0, 10.0);
+    ip.dt = scene.run.timestep_s as f32;
+    ip.num_solver_iterations = e.solver_iterations;
+    let hz = e.contact_natural_frequency_hz as f32;
+    ip.contact_softness = SpringCoefficients::new(hz, e.contact_damping_ratio as f32);
+    ip.static_contact_softness = SpringCoefficients::new(2.0 * hz, e.contact_damping_ratio as f32);
     let half_width = 0.5 * LANE_M * cars as f32 + 1.0;
     let z_mid = 0.5 * LANE_M * (cars as f32 - 1.0);
     world.insert_collider(
         ColliderBuilder::cuboid(20.0, 0.5, half_width)
             .translation(Vector::new(15.0, -0.5, z_mid))
+            .friction(e.friction as f32)
             .build(),
         None,
     );
@@ -134,80 +130,80 @@ fn many_car_world(cars: usize) -> PhysicsWorld {
         ColliderBuilder::cylinder(half_width, 0.2)
             .rotation(Vector::new(std::f32::consts::FRAC_PI_2, 0.0, 0.0))
             .translation(Vector::new(2.2, 0.2, z_mid))
+            .friction(e.friction as f32)
             .build(),
         None,
     );
-    let substep = DT_S / ITERATIONS as f32;
+    let substep = scene.run.timestep_s / e.solver_iterations as f64;
+    let cg = v.cg_height_m as f32;
+    let chassis_x = -v.front.cg_distance_m as f32;
+    let j0 = v.pitch_inertia_kg_m2 as f32;
     for lane in 0..cars {
         let z = LANE_M * lane as f32;
-        let chassis_x = -L_F_M;
         let chassis = world.insert_body(
             RigidBodyBuilder::dynamic()
-                .translation(Vector::new(chassis_x, CG_HEIGHT_M, z))
+                .translation(Vector::new(chassis_x, cg, z))
                 .additional_mass_properties(MassProperties::new(
                     Vector::ZERO,
-                    MASS_KG,
-                    Vector::splat(PITCH_INERTIA_KG_M2),
+                    v.mass_kg as f32,
+                    Vector::splat(j0),
                 ))
                 .enabled_translations(true, true, false)
                 .enabled_rotations(false, false, true)
-                .linvel(Vector::new(SPEED_M_S, 0.0, 0.0))
+                .linvel(Vector::new(speed, 0.0, 0.0))
                 .can_sleep(false),
         );
-        let wheelbase = L_F_M + L_R_M;
-        for (x, k, c, load) in [
-            (
-                L_F_M,
-                K_F_N_PER_M,
-                C_F_NS_PER_M,
-                MASS_KG * G_M_S2 * L_R_M / wheelbase,
-            ),
-            (
-                -L_R_M,
-                K_R_N_PER_M,
-                C_R_NS_PER_M,
-                MASS_KG * G_M_S2 * L_F_M / wheelbase,
-            ),
-        ] {
-            let spin = 0.5 * WHEEL_MASS_KG * WHEEL_RADIUS_M * WHEEL_RADIUS_M;
+        for axle in AxleId::BOTH {
+            let a = v.axle(axle);
+            let (r, m) = (a.wheel_radius_m as f32, a.wheel_mass_kg as f32);
+            let x = v.axle_x_m(axle) as f32;
+            let spin = 0.5 * m * r * r;
             let wheel = world.insert_body(
                 RigidBodyBuilder::dynamic()
-                    .translation(Vector::new(chassis_x + x, WHEEL_RADIUS_M, z))
+                    .translation(Vector::new(chassis_x + x, r, z))
                     .additional_mass_properties(MassProperties::new(
                         Vector::ZERO,
-                        WHEEL_MASS_KG,
+                        m,
                         Vector::new(0.5 * spin, 0.5 * spin, spin),
                     ))
                     .enabled_translations(true, true, false)
                     .enabled_rotations(false, false, true)
-                    .linvel(Vector::new(SPEED_M_S, 0.0, 0.0))
-                    .angvel(Vector::new(0.0, 0.0, -SPEED_M_S / WHEEL_RADIUS_M))
+                    .linvel(Vector::new(speed, 0.0, 0.0))
+                    .angvel(Vector::new(0.0, 0.0, -speed / r))
                     .can_sleep(false),
             );
             world.colliders.insert_with_parent(
-                ColliderBuilder::ball(WHEEL_RADIUS_M).density(0.0),
+                ColliderBuilder::ball(r)
+                    .density(0.0)
+                    .friction(e.friction as f32),
                 wheel,
                 &mut world.bodies,
             );
-            let damping = halfcar::engine::motor_damping(k as f64, c as f64, substep as f64);
+            let k = a.stiffness_n_per_m;
+            let damping = motor_damping(k, a.damping_ns_per_m, substep);
             let joint = GenericJointBuilder::new(
                 JointAxesMask::LIN_X
                     | JointAxesMask::LIN_Z
                     | JointAxesMask::ANG_X
                     | JointAxesMask::ANG_Y,
             )
-            .local_anchor1(Vector::new(x, WHEEL_RADIUS_M - CG_HEIGHT_M, 0.0))
+            .local_anchor1(Vector::new(x, r - cg, 0.0))
             .local_anchor2(Vector::ZERO)
             .motor_model(JointAxis::LinY, MotorModel::ForceBased)
-            .motor_position(JointAxis::LinY, -load / k, k, damping as f32)
+            .motor_position(
+                JointAxis::LinY,
+                (-v.static_load_n(axle) / k) as f32,
+                k as f32,
+                damping as f32,
+            )
             .contacts_enabled(false)
             .build();
             world.impulse_joints.insert(chassis, wheel, joint, true);
         }
         let carriage = world.insert_body(
             RigidBodyBuilder::kinematic_velocity_based()
-                .translation(Vector::new(chassis_x, CG_HEIGHT_M, z))
-                .linvel(Vector::new(SPEED_M_S, 0.0, 0.0))
+                .translation(Vector::new(chassis_x, cg, z))
+                .linvel(Vector::new(speed, 0.0, 0.0))
                 .can_sleep(false),
         );
         let hold_x = GenericJointBuilder::new(JointAxesMask::LIN_X)
@@ -239,16 +235,20 @@ fn time_worlds(build: &dyn Fn() -> Vec<PhysicsWorld>, iters: u64) -> Duration {
 }
 
 fn cars_per_world(c: &mut Criterion) {
+    let scene = base_scene();
     let mut group = c.benchmark_group("cars");
     group.sample_size(10);
     for cars in [1usize, 10, 100, 1000] {
         group.throughput(Throughput::Elements(cars as u64));
         group.bench_with_input(BenchmarkId::new("one_world", cars), &cars, |b, &n| {
-            b.iter_custom(|iters| time_worlds(&|| vec![many_car_world(n)], iters))
+            b.iter_custom(|iters| time_worlds(&|| vec![many_car_world(&scene, n)], iters))
         });
         group.bench_with_input(BenchmarkId::new("separate_worlds", cars), &cars, |b, &n| {
             b.iter_custom(|iters| {
-                time_worlds(&|| (0..n).map(|_| many_car_world(1)).collect(), iters)
+                time_worlds(
+                    &|| (0..n).map(|_| many_car_world(&scene, 1)).collect(),
+                    iters,
+                )
             })
         });
     }

@@ -3,7 +3,7 @@
 //! 2-core machine.
 //!
 //! The sweep is the paper's car over the 40 cm log (scenes/baja-log.toml) shortened to 1 s at
-//! a 1 ms step, 8 speeds from 6 to 20 km/h: each point a full `compare` (engine run plus two
+//! a 1 ms step, 16 speeds from 6 to 21 km/h: each point a full `compare` (engine run plus two
 //! linear solves). Criterion reports throughput in points per second (elements = points).
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
@@ -18,7 +18,7 @@ fn sweep() -> Sweep {
         .expect("scenes/baja-log.toml reads")
         .replace("duration_s = 3.0", "duration_s = 1.0")
         .replace("at_m = 2.0", "at_m = 0.5");
-    let axes = vec![Axis::parse("run.speed_kmh=6:20:2").expect("a valid axis")];
+    let axes = vec![Axis::parse("run.speed_kmh=6:21:1").expect("a valid axis")];
     Sweep::new(&text, path, axes).expect("every point is valid")
 }
 
