@@ -28,8 +28,8 @@ linear_valid 1/0, diverged 1/0, steps, step_cost_us). A point whose engine diver
 with diverged = 1 and NaN metrics.
 
 Example (the validity map):
-  halfcar sweep scenes/validity-map.toml --set run.speed_kmh=5:30:2.5 \\
-      --set obstacle.0.diameter_m=0.05:0.40:0.025 --csv map.csv --plot map.png")]
+  halfcar sweep scenes/validity-map.toml --set run.speed_kmh=2,3,4,5,6,8,10,12,15,20,25,30 \\
+      --set obstacle.0.diameter_m=0.025:0.40:0.025 --csv map.csv --plot map.png")]
 pub struct Args {
     /// Scene file (TOML): the base of every point.
     pub scene: PathBuf,
