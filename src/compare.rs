@@ -224,7 +224,7 @@ fn metrics(
     }
     for (what, value) in [("heave", nrmse_heave), ("pitch", nrmse_pitch)] {
         // NaN (a constant linear response) cannot be judged against a threshold.
-        if !(value <= options.nrmse_threshold) {
+        if value.is_nan() || value > options.nrmse_threshold {
             reasons.push(format!(
                 "NRMSE of {what} {:.1} % > {:.1} %",
                 value * 100.0,

@@ -192,14 +192,14 @@ impl EngineRun {
         &self.wheels[axle as usize]
     }
 
-    /// Largest |heave|, m.
+    /// The heave of largest magnitude, signed, m (as the linear model reports it).
     pub fn peak_heave_m(&self) -> f64 {
-        peak_abs(&self.heave_m)
+        crate::linear::response::peak_signed(&self.heave_m)
     }
 
-    /// Largest |pitch|, rad.
+    /// The pitch of largest magnitude, signed, rad.
     pub fn peak_pitch_rad(&self) -> f64 {
-        peak_abs(&self.pitch_rad)
+        crate::linear::response::peak_signed(&self.pitch_rad)
     }
 
     /// Settling time after the rear wheel's input, s ([`settle_time_s`]); `None` if the run
@@ -278,6 +278,21 @@ pub fn run_observed(
     ))
 }
 
+/// Smallest gap between a wheel and the road for an interval without contact impulse to
+/// count as lift-off, m. The solver leaves a wheel that rides the road without impulse for a
+/// step or two now and then (contact chatter at 0.0 mm); a real flight opens a gap. 1 mm is
+/// 50 times the static sink of a wheel into the default contact (0.02 mm) and far below any
+/// gap that matters to the linear model.
+pub const LIFT_OFF_MIN_GAP_M: f64 = 1e-3;
+
+/// Keeps a contact-free interval as lift-off if the wheel really left the road
+/// ([`LIFT_OFF_MIN_GAP_M`]).
+fn close(closed: &mut Vec<LiftOff>, l: LiftOff) {
+    if l.max_gap_m >= LIFT_OFF_MIN_GAP_M {
+        closed.push(l);
+    }
+}
+
 /// Collects samples into columns and lift-off intervals.
 struct Recorder {
     run: EngineRun,
@@ -343,7 +358,7 @@ impl Recorder {
             if w.in_contact {
                 if let Some(mut l) = self.open[i].take() {
                     l.end_s = s.t_s;
-                    self.closed[i].push(l);
+                    close(&mut self.closed[i], l);
                 }
             } else {
                 let gap = ground::gap_m(&self.road, w.x_m, w.y_m, self.radius_m[i]).max(0.0);
@@ -368,7 +383,7 @@ impl Recorder {
     ) -> EngineRun {
         for i in 0..2 {
             if let Some(l) = self.open[i].take() {
-                self.closed[i].push(l);
+                close(&mut self.closed[i], l);
             }
         }
         let [front, rear] = self.closed;

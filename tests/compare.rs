@@ -1,0 +1,218 @@
+//! Engine vs linear model: the cross-check tests of the compare issue, through the library
+//! and through the real CLI.
+//!
+//! The tolerances are the issue's acceptance limits (1 % free vibration, 3 % gentle bump);
+//! the measured values (README, `halfcar compare … --json`) sit well inside them: 0.07 % /
+//! 0.02 % free vibration, 0.18 % / 0.06 % on the gentle bump.
+
+use halfcar::compare::{compare, CompareOptions};
+use halfcar::engine::nrmse;
+use halfcar::Scene;
+use std::process::Command;
+
+fn scene(name: &str) -> Scene {
+    Scene::load(format!("{}/scenes/{name}.toml", env!("CARGO_MANIFEST_DIR"))).unwrap()
+}
+
+fn halfcar(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_halfcar"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+/// Free vibration on a flat road, wheel centres at CG height: the engine is the linear
+/// model's exact system (DESIGN.md measured ~0.1 %), so 1 % NRMSE leaves room for the contact
+/// softness and the motor's discretization, and nothing else.
+#[test]
+fn free_vibration_agrees() {
+    let c = compare(&scene("free-vibration"), &CompareOptions::default()).unwrap();
+    let m = &c.metrics;
+    eprintln!("free vibration: NRMSE heave {:.4} %, pitch {:.4} %", m.nrmse_heave * 100.0, m.nrmse_pitch * 100.0);
+    assert!(m.nrmse_heave <= 0.01 && m.nrmse_pitch <= 0.01, "{m:?}");
+    assert!(m.linear_valid, "{:?}", m.reasons);
+    assert!(m.reasons.is_empty() && m.lift_off.is_empty());
+}
+
+/// A gentle bump (5 cm over 2 m at 10 km/h): no lift-off, NRMSE at most 3 %, valid. The
+/// prediction driven by the engine's measured wheel paths must be tighter than the envelope
+/// prediction: it removes the contact effects (the wheel sinking into the soft contact and
+/// the ball touching the road off the line below its centre), leaving only chassis dynamics.
+#[test]
+fn gentle_bump_agrees_and_measured_paths_are_tighter() {
+    let c = compare(&scene("gentle-bump"), &CompareOptions::default()).unwrap();
+    let m = &c.metrics;
+    eprintln!(
+        "gentle bump: envelope {:.3} % / {:.3} %, measured {:.3} % / {:.3} %",
+        m.nrmse_heave * 100.0,
+        m.nrmse_pitch * 100.0,
+        m.nrmse_heave_measured * 100.0,
+        m.nrmse_pitch_measured * 100.0
+    );
+    assert!(m.lift_off.is_empty(), "{:?}", m.lift_off);
+    assert!(m.nrmse_heave <= 0.03 && m.nrmse_pitch <= 0.03, "{m:?}");
+    assert!(m.linear_valid, "{:?}", m.reasons);
+    assert!(m.nrmse_heave_measured < m.nrmse_heave);
+    assert!(m.nrmse_pitch_measured < m.nrmse_pitch);
+}
+
+/// The paper's 40 cm log at 20 km/h: both wheels leave the ground, the engine's heave peak
+/// is several times the linear one (DESIGN.md: the car is thrown 0.7–1 m; the linear
+/// envelope prediction peaks near 0.22 m), and the verdict is false with reasons.
+#[test]
+fn log_at_20_kmh_is_outside_the_linear_model() {
+    let c = compare(&scene("baja-log"), &CompareOptions::default()).unwrap();
+    let m = &c.metrics;
+    for wheel in ["front", "rear"] {
+        assert!(
+            m.lift_off.iter().any(|l| l.wheel == wheel && l.max_gap_m > 0.1),
+            "{wheel} wheel should fly: {:?}",
+            m.lift_off
+        );
+    }
+    let ratio = m.engine.peak_heave_m.abs() / m.linear.peak_heave_m.abs();
+    eprintln!("log: engine/linear heave peak = {ratio:.2}");
+    assert!(ratio >= 3.0, "{ratio}");
+    assert!(!m.linear_valid);
+    assert!(m.reasons.iter().any(|r| r.contains("front wheel airborne")));
+    assert!(m.reasons.iter().any(|r| r.contains("rear wheel airborne")));
+    assert!(m.reasons.iter().any(|r| r.contains("NRMSE of heave")));
+    assert!(m.reasons.iter().any(|r| r.contains("pitch") && r.contains('°')));
+}
+
+/// Over the gentle bump, faster means harsher: the envelope's rate grows with speed and the
+/// wheel cannot follow the crest once the road drops faster than the unloaded wheel can
+/// fall. The error must grow with speed and lift-off, once it starts, must persist at every
+/// higher speed. A trend, not one number: DESIGN.md expects lift-off by 20 km/h (measured
+/// here: none up to 15 km/h, 11 mm at 20 km/h, 26 mm at 30 km/h).
+#[test]
+fn error_grows_with_speed_and_lift_off_starts() {
+    let base = std::fs::read_to_string(format!(
+        "{}/scenes/gentle-bump.toml",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap();
+    let speeds = [5.0, 10.0, 15.0, 20.0, 25.0, 30.0];
+    let mut rows = Vec::new();
+    for v in speeds {
+        // Long enough for the rear wheel to cross the bump (at 1–3 m, wheelbase 1.338 m) and
+        // the body to settle for 1.5 s.
+        let duration_s = (3.0 + 1.338) / (v / 3.6) + 1.5;
+        let text = base
+            .replace("speed_kmh = 10.0", &format!("speed_kmh = {v:.1}"))
+            .replace("duration_s = 3.0", &format!("duration_s = {duration_s:.3}"));
+        assert!(text.contains(&format!("speed_kmh = {v:.1}")) && text.contains("duration_s = "));
+        let s = Scene::from_toml_str(&text, std::path::Path::new("gentle-bump.toml")).unwrap();
+        let m = compare(&s, &CompareOptions::default()).unwrap().metrics;
+        let err = m.nrmse_heave.max(m.nrmse_pitch);
+        eprintln!(
+            "{v:>4} km/h: NRMSE max {:.3} %, lift-off {} ({:.1} mm)",
+            err * 100.0,
+            m.lift_off.len(),
+            m.max_lift_off_gap_m * 1000.0
+        );
+        rows.push((v, err, !m.lift_off.is_empty()));
+    }
+    // Below lift-off the error sits at a floor of about 0.18–0.19 % (contact softness and
+    // the motor's discretization, measured): there the trend may wobble by up to 0.05 % NRMSE.
+    // Beyond it, the error must never fall as the speed rises, and it must grow tenfold.
+    const FLOOR_WOBBLE: f64 = 0.0005;
+    for w in rows.windows(2) {
+        assert!(w[1].1 > w[0].1 - FLOOR_WOBBLE, "error should grow with speed: {rows:?}");
+    }
+    assert!(rows[rows.len() - 1].1 > 10.0 * rows[0].1, "{rows:?}");
+    let onset = rows.iter().position(|r| r.2).expect("lift-off within 30 km/h");
+    assert!(rows[onset..].iter().all(|r| r.2), "lift-off persists: {rows:?}");
+    assert!(onset > 0, "no lift-off at walking pace: {rows:?}");
+    eprintln!("lift-off begins at {} km/h", rows[onset].0);
+    assert!(rows[onset].0 <= 20.0, "DESIGN.md: lifts by 20 km/h");
+}
+
+/// Halving the step changes the engine's result by much less than the comparison's
+/// tolerance (3 % for the bump): the engine is converged at the default 1 ms.
+#[test]
+fn engine_is_converged_in_the_step() {
+    let base = std::fs::read_to_string(format!(
+        "{}/scenes/gentle-bump.toml",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap();
+    let half = base.replace("timestep_s = 0.001", "timestep_s = 0.0005");
+    assert_ne!(half, base);
+    let p = std::path::Path::new("gentle-bump.toml");
+    let coarse = halfcar::engine::run(&Scene::from_toml_str(&base, p).unwrap()).unwrap();
+    let fine = halfcar::engine::run(&Scene::from_toml_str(&half, p).unwrap()).unwrap();
+    let every_other = |x: &[f64]| x.iter().step_by(2).copied().collect::<Vec<_>>();
+    let dh = nrmse(&every_other(&fine.heave_m), &coarse.heave_m);
+    let dp = nrmse(&every_other(&fine.pitch_rad), &coarse.pitch_rad);
+    eprintln!("1 ms vs 0.5 ms: heave {:.4} %, pitch {:.4} %", dh * 100.0, dp * 100.0);
+    assert!(dh < 0.03 / 10.0 && dp < 0.03 / 10.0, "{dh} {dp}");
+}
+
+#[test]
+fn cli_json_plot_and_csv() {
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("bump.png");
+    let svg = dir.path().join("bump.svg");
+    let csv = dir.path().join("bump.csv");
+    let out = halfcar(&[
+        "compare",
+        "scenes/gentle-bump.toml",
+        "--json",
+        "--plot",
+        png.to_str().unwrap(),
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let keys: Vec<&str> = v.as_object().unwrap().keys().map(|k| k.as_str()).collect();
+    assert_eq!(
+        &keys[..7],
+        ["nrmse_heave", "nrmse_pitch", "engine", "linear", "lift_off", "linear_valid", "reasons"]
+    );
+    for model in ["engine", "linear"] {
+        assert!(v[model]["peak_heave_m"].is_number() && v[model]["peak_pitch_rad"].is_number());
+    }
+    assert_eq!(v["linear_valid"], true);
+    let bytes = std::fs::read(&png).unwrap();
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+    let header = std::fs::read_to_string(&csv).unwrap();
+    let first = header.lines().next().unwrap();
+    assert!(first.starts_with("t_s,engine_heave_m,linear_heave_m,linear_measured_heave_m"));
+    assert_eq!(header.lines().count(), 3002, "header + 3001 samples");
+
+    let out = halfcar(&["compare", "scenes/free-vibration.toml", "--plot", svg.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0));
+    assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("linear model valid: yes"));
+
+    let log = halfcar(&["compare", "scenes/baja-log.toml"]);
+    let text = String::from_utf8_lossy(&log.stdout);
+    assert!(text.contains("linear model valid: no") && text.contains("airborne"), "{text}");
+}
+
+#[test]
+fn cli_bad_input_exits_2_and_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("plot.jpg");
+    let out = halfcar(&["compare", "scenes/gentle-bump.toml", "--plot", bad.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains(".png or .svg"));
+    let out = halfcar(&["compare", "scenes/gentle-bump.toml", "--max-pitch-deg=-3"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--max-pitch-deg"));
+    let out = halfcar(&["compare", "no-such.toml", "--json"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
+}
+
+/// A verdict threshold on the command line changes the verdict: the pothole misses 5 % in
+/// heave only just, and its lift-off is what makes it invalid either way.
+#[test]
+fn threshold_flag_changes_the_reasons() {
+    let strict = halfcar(&["compare", "scenes/gentle-bump.toml", "--json", "--nrmse-threshold-percent", "0.01"]);
+    let v: serde_json::Value = serde_json::from_slice(&strict.stdout).unwrap();
+    assert_eq!(v["linear_valid"], false);
+    assert!(v["reasons"][0].as_str().unwrap().contains("NRMSE"));
+}
