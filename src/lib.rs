@@ -11,7 +11,7 @@
 //!
 //! - SI units inside; km/h and degrees only at the edges. Every name says its unit
 //!   (`heave_m`, `speed_kmh`).
-//! - Axes: x forward (direction of travel), y up, z to the left; right-handed. Gravity −y.
+//! - Axes: x forward (direction of travel), y up, z to the right; right-handed. Gravity −y.
 //! - Heave `y`: CG displacement from static equilibrium, positive up.
 //! - Pitch `θ`: rotation about +z from static equilibrium, positive nose up.
 //! - The front axle is at x = +l_f, the rear at x = −l_r; a body point at x moves y + xθ.

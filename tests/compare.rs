@@ -216,3 +216,45 @@ fn threshold_flag_changes_the_reasons() {
     assert_eq!(v["linear_valid"], false);
     assert!(v["reasons"][0].as_str().unwrap().contains("NRMSE"));
 }
+
+/// `compare --record`: the recording carries the linear prediction beside the engine's, at
+/// the recording rate, and equals what `compare --csv` reports at the same times.
+#[test]
+fn cli_compare_record_has_the_linear_prediction() {
+    let dir = tempfile::tempdir().unwrap();
+    let mcap_path = dir.path().join("bump.mcap");
+    let csv = dir.path().join("bump.csv");
+    let out = halfcar(&[
+        "compare",
+        "scenes/gentle-bump.toml",
+        "--record",
+        mcap_path.to_str().unwrap(),
+        "--record-hz",
+        "50",
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let bytes = std::fs::read(&mcap_path).unwrap();
+    let table = std::fs::read_to_string(&csv).unwrap();
+    let rows: Vec<Vec<f64>> = table
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    let mut signals = 0;
+    for m in mcap::MessageStream::new(&bytes).unwrap() {
+        let m = m.unwrap();
+        if m.channel.topic != "/signals" {
+            continue;
+        }
+        let v: serde_json::Value = serde_json::from_slice(&m.data).unwrap();
+        let k = (m.log_time as f64 / 1e6).round() as usize; // 1 ms step: the sample index
+        let linear_heave = v["linear"]["heave_m"].as_f64().expect("linear beside engine");
+        assert!((linear_heave - rows[k][2]).abs() < 1e-12, "t {k} ms");
+        assert!((v["heave_m"].as_f64().unwrap() - rows[k][1]).abs() < 1e-12);
+        signals += 1;
+    }
+    // 3 s at 50 Hz: ticks 0, 20 ms, …, 3000 ms.
+    assert_eq!(signals, 151);
+}

@@ -2,7 +2,10 @@
 
 use super::UsageError;
 use anyhow::{Context, Result};
-use halfcar::compare::{compare, CompareOptions, Comparison};
+use halfcar::compare::{compare, compare_run, CompareOptions, Comparison};
+use halfcar::engine;
+use halfcar::linear::response::respond;
+use halfcar::record::{LinearPoint, RecordFile, RecordOptions};
 use halfcar::plot::{self, CompareFigure};
 use halfcar::Scene;
 use serde_json::json;
@@ -28,6 +31,13 @@ pub struct Args {
     /// Largest pitch for the small-angle assumption, degrees.
     #[arg(long, value_name = "DEG", default_value_t = 10.0)]
     pub max_pitch_deg: f64,
+    /// Record the engine run, with the linear prediction beside it, to an MCAP file for
+    /// Foxglove (written atomically).
+    #[arg(long, value_name = "FILE.mcap")]
+    pub record: Option<PathBuf>,
+    /// Recording rate, Hz (capped at the physics rate).
+    #[arg(long, value_name = "HZ", default_value_t = halfcar::record::DEFAULT_RATE_HZ)]
+    pub record_hz: f64,
 }
 
 impl Args {
@@ -45,6 +55,10 @@ impl Args {
                 "--max-pitch-deg {p}: allowed > 0 and < 90 (degrees)"
             )));
         }
+        let hz = self.record_hz;
+        if !(hz.is_finite() && hz > 0.0) {
+            return Err(UsageError(format!("--record-hz {hz}: allowed > 0 (Hz)")));
+        }
         Ok(CompareOptions {
             nrmse_threshold: t / 100.0,
             max_pitch_rad: p.to_radians(),
@@ -58,7 +72,24 @@ pub fn run(args: Args) -> Result<()> {
         plot::format_of(p).map_err(|e| UsageError(e.to_string()))?;
     }
     let scene = Scene::load(&args.scene)?;
-    let c = compare(&scene, &options)?;
+    let c = match &args.record {
+        None => compare(&scene, &options)?,
+        Some(path) => {
+            let record_options = RecordOptions {
+                rate_hz: args.record_hz,
+                scene_text: std::fs::read_to_string(&args.scene).ok(),
+                command: "compare".into(),
+            };
+            let linear = respond(&scene);
+            let dt = scene.run.timestep_s;
+            let mut rec = RecordFile::create(path, &scene, &record_options)?;
+            let run = engine::run_observed(&scene, &mut |s| {
+                rec.observe(s, LinearPoint::at(&linear, s.t_s, dt))
+            })?;
+            rec.commit()?;
+            compare_run(&scene, run, &options)
+        }
+    };
     if let Some(path) = &args.csv {
         c.to_table().save_csv(path)?;
     }

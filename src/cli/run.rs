@@ -74,7 +74,15 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                 command: "run".into(),
             };
             let mut rec = halfcar::record::RecordFile::create(path, &scene, &options)?;
-            let run = engine::run_observed(&scene, &mut |s| rec.observe(s, None))?;
+            // A recording streams every sample to disk; keep in memory only what the summary
+            // needs unless the CSV wants every column (memory stays ~6 columns × samples).
+            let columns = if args.csv.is_some() {
+                engine::Columns::All
+            } else {
+                engine::Columns::Summary
+            };
+            let run =
+                engine::run_observed_keeping(&scene, columns, &mut |s| rec.observe(s, None))?;
             rec.commit()?;
             run
         }

@@ -249,15 +249,35 @@ pub fn run(scene: &Scene) -> Result<EngineRun, EngineError> {
     run_observed(scene, &mut |_: &Sample| {})
 }
 
+/// Which columns an [`EngineRun`] keeps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Columns {
+    /// Every column (for CSV and comparison).
+    All,
+    /// Only what the summary needs: t, heave, pitch, forward speed and the wheel rises
+    /// (6 of 18 columns). The other columns are left empty; lift-off is still complete. For
+    /// long runs whose samples stream to an observer (a recording) instead.
+    Summary,
+}
+
 /// Runs a scene, calling `observer` with every sample (t = 0 first) as it is produced. The
 /// observer's own time is not counted in `step_cost_us`.
 pub fn run_observed(
     scene: &Scene,
     observer: &mut impl FnMut(&Sample),
 ) -> Result<EngineRun, EngineError> {
+    run_observed_keeping(scene, Columns::All, observer)
+}
+
+/// [`run_observed`], keeping only the given [`Columns`] in the returned run.
+pub fn run_observed_keeping(
+    scene: &Scene,
+    columns: Columns,
+    observer: &mut impl FnMut(&Sample),
+) -> Result<EngineRun, EngineError> {
     let mut sim = Simulation::new(scene)?;
     let steps = sim.steps();
-    let mut rec = Recorder::new(steps, sim.road().clone(), scene);
+    let mut rec = Recorder::new(steps, sim.road().clone(), scene, columns);
     rec.push(sim.sample());
     observer(sim.sample());
     let mut stepping = std::time::Duration::ZERO;
@@ -300,26 +320,30 @@ struct Recorder {
     radius_m: [f64; 2],
     open: [Option<LiftOff>; 2],
     closed: [Vec<LiftOff>; 2],
+    /// Keep every column ([`Columns::All`]).
+    all: bool,
 }
 
 impl Recorder {
-    fn new(steps: usize, road: crate::road::Road, scene: &Scene) -> Recorder {
+    fn new(steps: usize, road: crate::road::Road, scene: &Scene, columns: Columns) -> Recorder {
+        let all = columns == Columns::All;
         let col = || Vec::with_capacity(steps + 1);
+        let opt = || Vec::with_capacity(if all { steps + 1 } else { 0 });
         let wheel = || WheelSeries {
-            x_m: col(),
+            x_m: opt(),
             rise_m: col(),
-            deflection_m: col(),
-            force_n: col(),
-            contact: col(),
-            normal_force_n: col(),
+            deflection_m: opt(),
+            force_n: opt(),
+            contact: opt(),
+            normal_force_n: opt(),
         };
         Recorder {
             run: EngineRun {
                 t_s: col(),
                 heave_m: col(),
                 pitch_rad: col(),
-                heave_velocity_m_s: col(),
-                pitch_velocity_rad_s: col(),
+                heave_velocity_m_s: opt(),
+                pitch_velocity_rad_s: opt(),
                 wheels: [wheel(), wheel()],
                 forward_speed_m_s: col(),
                 lift_off: Vec::new(),
@@ -335,6 +359,7 @@ impl Recorder {
             ],
             open: [None, None],
             closed: [Vec::new(), Vec::new()],
+            all,
         }
     }
 
@@ -343,18 +368,22 @@ impl Recorder {
         r.t_s.push(s.t_s);
         r.heave_m.push(s.heave_m);
         r.pitch_rad.push(s.pitch_rad);
-        r.heave_velocity_m_s.push(s.heave_velocity_m_s);
-        r.pitch_velocity_rad_s.push(s.pitch_velocity_rad_s);
         r.forward_speed_m_s.push(s.forward_speed_m_s);
+        if self.all {
+            r.heave_velocity_m_s.push(s.heave_velocity_m_s);
+            r.pitch_velocity_rad_s.push(s.pitch_velocity_rad_s);
+        }
         for (i, axle) in AxleId::BOTH.into_iter().enumerate() {
             let w = &s.wheels[i];
             let c = &mut r.wheels[i];
-            c.x_m.push(w.x_m);
             c.rise_m.push(w.rise_m);
-            c.deflection_m.push(w.deflection_m);
-            c.force_n.push(w.force_n);
-            c.contact.push(if w.in_contact { 1.0 } else { 0.0 });
-            c.normal_force_n.push(w.normal_force_n);
+            if self.all {
+                c.x_m.push(w.x_m);
+                c.deflection_m.push(w.deflection_m);
+                c.force_n.push(w.force_n);
+                c.contact.push(if w.in_contact { 1.0 } else { 0.0 });
+                c.normal_force_n.push(w.normal_force_n);
+            }
             if w.in_contact {
                 if let Some(mut l) = self.open[i].take() {
                     l.end_s = s.t_s;
