@@ -61,7 +61,7 @@ pub const RIDE_BANDS_HZ: [(&str, Option<f64>, Option<f64>); 4] = [
     ("above the 0.83 Hz overturn-risk limit", Some(0.83), None),
 ];
 
-/// Every design check for a vehicle and its modes (from [`crate::linear::modes`]).
+/// Every design check for a vehicle and its modes (from [`crate::linear::modes()`]).
 pub fn evaluate(v: &Vehicle, modes: &[Mode]) -> Vec<Criterion> {
     let mut out = Vec::new();
     for m in modes {

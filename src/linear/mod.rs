@@ -1,7 +1,7 @@
 //! The analytic 2-DOF half-car model (heave + pitch), f64 throughout.
 //!
 //! - [`model`]: mass, damping, stiffness and input matrices;
-//! - [`modes`]: undamped modes (generalized symmetric eigenproblem), oscillation centres,
+//! - [`mod@modes`]: undamped modes (generalized symmetric eigenproblem), oscillation centres,
 //!   bounce/pitch classification, damped modes from the state matrix;
 //! - [`response`]: exact time response to wheel inputs (matrix exponential);
 //! - [`frf`]: frequency response with the wheelbase delay.
