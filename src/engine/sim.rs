@@ -141,7 +141,12 @@ impl Simulation {
                     v.mass_kg as f32,
                     Vector::new(j0, j0, j0),
                 ))
-                .enabled_translations(true, true, false)
+                // The rig holds the chassis' x: its x translation is locked, which gives the
+                // body infinite mass along x, so it keeps the scene speed it starts with
+                // exactly (Rapier integrates a locked axis' velocity but no impulse changes
+                // it). This is a kinematic carriage holding the CG's x, without the carriage
+                // body and its joint: one joint fewer to solve every substep.
+                .enabled_translations(e.drive != Drive::Rig, true, false)
                 .enabled_rotations(false, false, true)
                 .linvel(Vector::new(
                     speed as f32,
@@ -230,21 +235,6 @@ impl Simulation {
                 last_raw_spin: 0.0,
             }
         });
-
-        if e.drive == Drive::Rig {
-            let carriage = world.insert_body(
-                RigidBodyBuilder::kinematic_velocity_based()
-                    .translation(Vector::new(chassis_x0 as f32, v.cg_height_m as f32, 0.0))
-                    .linvel(Vector::new(speed as f32, 0.0, 0.0))
-                    .can_sleep(false),
-            );
-            let hold_x = GenericJointBuilder::new(JointAxesMask::LIN_X)
-                .local_anchor1(Vector::ZERO)
-                .local_anchor2(Vector::ZERO)
-                .contacts_enabled(false)
-                .build();
-            world.impulse_joints.insert(carriage, chassis, hold_x, true);
-        }
 
         let dt = scene.run.timestep_s;
         let mut sim = Simulation {
