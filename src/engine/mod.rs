@@ -17,8 +17,9 @@
 //!   so the rigid wheel on a stiff contact stands in for the tyre.
 //! - **Road**: see [`ground`]. World x is the road coordinate s: the front tyre's contact
 //!   point is at world x = 0 at t = 0 and the car moves toward +x.
-//! - **Driving** ([`crate::scene::Drive`]): `rig` moves a kinematic carriage at the scene speed
-//!   holding the chassis' x (heave and pitch free); `torque` drives the rear wheel with a
+//! - **Driving** ([`crate::scene::Drive`]): `rig` holds the chassis' x to the scene speed,
+//!   leaving heave and pitch free — a kinematic carriage, made by locking the chassis' x
+//!   translation (infinite mass along x) while it moves at the scene speed; `torque` drives the rear wheel with a
 //!   torque toward the scene speed, capped at `max_drive_torque_nm`, its reaction on the
 //!   chassis.
 //! - Sleeping is off on every body; solver iterations and contact softness come from
