@@ -17,8 +17,9 @@
 //!   so the rigid wheel on a stiff contact stands in for the tyre.
 //! - **Road**: see [`ground`]. World x is the road coordinate s: the front tyre's contact
 //!   point is at world x = 0 at t = 0 and the car moves toward +x.
-//! - **Driving** ([`crate::scene::Drive`]): `rig` moves a kinematic carriage at the scene speed
-//!   holding the chassis' x (heave and pitch free); `torque` drives the rear wheel with a
+//! - **Driving** ([`crate::scene::Drive`]): `rig` holds the chassis' x to the scene speed,
+//!   leaving heave and pitch free — a kinematic carriage, made by locking the chassis' x
+//!   translation (infinite mass along x) while it moves at the scene speed; `torque` drives the rear wheel with a
 //!   torque toward the scene speed, capped at `max_drive_torque_nm`, its reaction on the
 //!   chassis.
 //! - Sleeping is off on every body; solver iterations and contact softness come from
@@ -192,14 +193,14 @@ impl EngineRun {
         &self.wheels[axle as usize]
     }
 
-    /// Largest |heave|, m.
+    /// The heave of largest magnitude, signed, m (as the linear model reports it).
     pub fn peak_heave_m(&self) -> f64 {
-        peak_abs(&self.heave_m)
+        crate::linear::response::peak_signed(&self.heave_m)
     }
 
-    /// Largest |pitch|, rad.
+    /// The pitch of largest magnitude, signed, rad.
     pub fn peak_pitch_rad(&self) -> f64 {
-        peak_abs(&self.pitch_rad)
+        crate::linear::response::peak_signed(&self.pitch_rad)
     }
 
     /// Settling time after the rear wheel's input, s ([`settle_time_s`]); `None` if the run
@@ -249,15 +250,35 @@ pub fn run(scene: &Scene) -> Result<EngineRun, EngineError> {
     run_observed(scene, &mut |_: &Sample| {})
 }
 
+/// Which columns an [`EngineRun`] keeps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Columns {
+    /// Every column (for CSV and comparison).
+    All,
+    /// Only what the summary needs: t, heave, pitch, forward speed and the wheel rises
+    /// (6 of 18 columns). The other columns are left empty; lift-off is still complete. For
+    /// long runs whose samples stream to an observer (a recording) instead.
+    Summary,
+}
+
 /// Runs a scene, calling `observer` with every sample (t = 0 first) as it is produced. The
 /// observer's own time is not counted in `step_cost_us`.
 pub fn run_observed(
     scene: &Scene,
     observer: &mut impl FnMut(&Sample),
 ) -> Result<EngineRun, EngineError> {
+    run_observed_keeping(scene, Columns::All, observer)
+}
+
+/// [`run_observed`], keeping only the given [`Columns`] in the returned run.
+pub fn run_observed_keeping(
+    scene: &Scene,
+    columns: Columns,
+    observer: &mut impl FnMut(&Sample),
+) -> Result<EngineRun, EngineError> {
     let mut sim = Simulation::new(scene)?;
     let steps = sim.steps();
-    let mut rec = Recorder::new(steps, sim.road().clone(), scene);
+    let mut rec = Recorder::new(steps, sim.road().clone(), scene, columns);
     rec.push(sim.sample());
     observer(sim.sample());
     let mut stepping = std::time::Duration::ZERO;
@@ -278,6 +299,21 @@ pub fn run_observed(
     ))
 }
 
+/// Smallest gap between a wheel and the road for an interval without contact impulse to
+/// count as lift-off, m. The solver leaves a wheel that rides the road without impulse for a
+/// step or two now and then (contact chatter at 0.0 mm); a real flight opens a gap. 1 mm is
+/// 50 times the static sink of a wheel into the default contact (0.02 mm) and far below any
+/// gap that matters to the linear model.
+pub const LIFT_OFF_MIN_GAP_M: f64 = 1e-3;
+
+/// Keeps a contact-free interval as lift-off if the wheel really left the road
+/// ([`LIFT_OFF_MIN_GAP_M`]).
+fn close(closed: &mut Vec<LiftOff>, l: LiftOff) {
+    if l.max_gap_m >= LIFT_OFF_MIN_GAP_M {
+        closed.push(l);
+    }
+}
+
 /// Collects samples into columns and lift-off intervals.
 struct Recorder {
     run: EngineRun,
@@ -285,26 +321,30 @@ struct Recorder {
     radius_m: [f64; 2],
     open: [Option<LiftOff>; 2],
     closed: [Vec<LiftOff>; 2],
+    /// Keep every column ([`Columns::All`]).
+    all: bool,
 }
 
 impl Recorder {
-    fn new(steps: usize, road: crate::road::Road, scene: &Scene) -> Recorder {
+    fn new(steps: usize, road: crate::road::Road, scene: &Scene, columns: Columns) -> Recorder {
+        let all = columns == Columns::All;
         let col = || Vec::with_capacity(steps + 1);
+        let opt = || Vec::with_capacity(if all { steps + 1 } else { 0 });
         let wheel = || WheelSeries {
-            x_m: col(),
+            x_m: opt(),
             rise_m: col(),
-            deflection_m: col(),
-            force_n: col(),
-            contact: col(),
-            normal_force_n: col(),
+            deflection_m: opt(),
+            force_n: opt(),
+            contact: opt(),
+            normal_force_n: opt(),
         };
         Recorder {
             run: EngineRun {
                 t_s: col(),
                 heave_m: col(),
                 pitch_rad: col(),
-                heave_velocity_m_s: col(),
-                pitch_velocity_rad_s: col(),
+                heave_velocity_m_s: opt(),
+                pitch_velocity_rad_s: opt(),
                 wheels: [wheel(), wheel()],
                 forward_speed_m_s: col(),
                 lift_off: Vec::new(),
@@ -320,6 +360,7 @@ impl Recorder {
             ],
             open: [None, None],
             closed: [Vec::new(), Vec::new()],
+            all,
         }
     }
 
@@ -328,22 +369,26 @@ impl Recorder {
         r.t_s.push(s.t_s);
         r.heave_m.push(s.heave_m);
         r.pitch_rad.push(s.pitch_rad);
-        r.heave_velocity_m_s.push(s.heave_velocity_m_s);
-        r.pitch_velocity_rad_s.push(s.pitch_velocity_rad_s);
         r.forward_speed_m_s.push(s.forward_speed_m_s);
+        if self.all {
+            r.heave_velocity_m_s.push(s.heave_velocity_m_s);
+            r.pitch_velocity_rad_s.push(s.pitch_velocity_rad_s);
+        }
         for (i, axle) in AxleId::BOTH.into_iter().enumerate() {
             let w = &s.wheels[i];
             let c = &mut r.wheels[i];
-            c.x_m.push(w.x_m);
             c.rise_m.push(w.rise_m);
-            c.deflection_m.push(w.deflection_m);
-            c.force_n.push(w.force_n);
-            c.contact.push(if w.in_contact { 1.0 } else { 0.0 });
-            c.normal_force_n.push(w.normal_force_n);
+            if self.all {
+                c.x_m.push(w.x_m);
+                c.deflection_m.push(w.deflection_m);
+                c.force_n.push(w.force_n);
+                c.contact.push(if w.in_contact { 1.0 } else { 0.0 });
+                c.normal_force_n.push(w.normal_force_n);
+            }
             if w.in_contact {
                 if let Some(mut l) = self.open[i].take() {
                     l.end_s = s.t_s;
-                    self.closed[i].push(l);
+                    close(&mut self.closed[i], l);
                 }
             } else {
                 let gap = ground::gap_m(&self.road, w.x_m, w.y_m, self.radius_m[i]).max(0.0);
@@ -368,7 +413,7 @@ impl Recorder {
     ) -> EngineRun {
         for i in 0..2 {
             if let Some(l) = self.open[i].take() {
-                self.closed[i].push(l);
+                close(&mut self.closed[i], l);
             }
         }
         let [front, rear] = self.closed;
