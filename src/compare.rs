@@ -201,7 +201,12 @@ fn metrics(
     let t = &engine.t_s;
     let e = ModelSummary::new(t, &engine.heave_m, &engine.pitch_rad, from_s);
     let l = ModelSummary::new(&linear.t_s, &linear.heave_m, &linear.pitch_rad, from_s);
-    let m = ModelSummary::new(&measured.t_s, &measured.heave_m, &measured.pitch_rad, from_s);
+    let m = ModelSummary::new(
+        &measured.t_s,
+        &measured.heave_m,
+        &measured.pitch_rad,
+        from_s,
+    );
     let nrmse_heave = nrmse(&engine.heave_m, &linear.heave_m);
     let nrmse_pitch = nrmse(&engine.pitch_rad, &linear.pitch_rad);
     let max_pitch_rad = engine.pitch_rad.iter().fold(0.0f64, |a, p| a.max(p.abs()));
@@ -296,10 +301,16 @@ impl Comparison {
         t.push("t_s", e.t_s.clone());
         t.push("engine_heave_m", e.heave_m.clone());
         t.push("linear_heave_m", self.linear.heave_m.clone());
-        t.push("linear_measured_heave_m", self.linear_measured.heave_m.clone());
+        t.push(
+            "linear_measured_heave_m",
+            self.linear_measured.heave_m.clone(),
+        );
         t.push("engine_pitch_rad", e.pitch_rad.clone());
         t.push("linear_pitch_rad", self.linear.pitch_rad.clone());
-        t.push("linear_measured_pitch_rad", self.linear_measured.pitch_rad.clone());
+        t.push(
+            "linear_measured_pitch_rad",
+            self.linear_measured.pitch_rad.clone(),
+        );
         t.push("front_envelope_m", self.envelope_inputs.front_m.clone());
         t.push("rear_envelope_m", self.envelope_inputs.rear_m.clone());
         for axle in AxleId::BOTH {

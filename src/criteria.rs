@@ -48,7 +48,8 @@ impl Criterion {
 }
 
 const MERLING: &str = "Merling (2007), paper ref. [14], quoted in §3.1";
-const GILLESPIE: &str = "Gillespie (1992), Fundamentals of Vehicle Dynamics, paper ref. [10], quoted in §3.2";
+const GILLESPIE: &str =
+    "Gillespie (1992), Fundamentals of Vehicle Dynamics, paper ref. [10], quoted in §3.2";
 const OLLEY_PAPER: &str = "Olley criterion as the paper words it, §3.2";
 const OLLEY_FREQ: &str =
     "Olley's flat-ride rule in its ride-frequency form (Gillespie 1992, ch. 5)";
@@ -57,7 +58,11 @@ const OLLEY_FREQ: &str =
 pub const RIDE_BANDS_HZ: [(&str, Option<f64>, Option<f64>); 4] = [
     ("in the comfort band 1–1.5 Hz", Some(1.0), Some(1.5)),
     ("in the race band 1.67–2.1 Hz", Some(1.67), Some(2.1)),
-    ("in the high-performance race band 2.1–2.9 Hz", Some(2.1), Some(2.9)),
+    (
+        "in the high-performance race band 2.1–2.9 Hz",
+        Some(2.1),
+        Some(2.9),
+    ),
     ("above the 0.83 Hz overturn-risk limit", Some(0.83), None),
 ];
 

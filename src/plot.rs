@@ -140,20 +140,30 @@ impl Figure for CompareFigure<'_> {
                 "heave (m)",
                 "heave, m (up)",
                 1.0,
-                [&c.engine.heave_m, &c.linear.heave_m, &c.linear_measured.heave_m],
+                [
+                    &c.engine.heave_m,
+                    &c.linear.heave_m,
+                    &c.linear_measured.heave_m,
+                ],
             ),
             (
                 "pitch (deg)",
                 "pitch, deg (nose up)",
                 180.0 / std::f64::consts::PI,
-                [&c.engine.pitch_rad, &c.linear.pitch_rad, &c.linear_measured.pitch_rad],
+                [
+                    &c.engine.pitch_rad,
+                    &c.linear.pitch_rad,
+                    &c.linear_measured.pitch_rad,
+                ],
             ),
         ];
         for (panel, (_, ylabel, scale, data)) in panels.iter().zip(series.iter()) {
-            let (lo, hi) = data.iter().flat_map(|d| d.iter()).fold(
-                (f64::INFINITY, f64::NEG_INFINITY),
-                |(lo, hi), v| (lo.min(v * scale), hi.max(v * scale)),
-            );
+            let (lo, hi) = data
+                .iter()
+                .flat_map(|d| d.iter())
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                    (lo.min(v * scale), hi.max(v * scale))
+                });
             let pad = ((hi - lo) * 0.08).max(1e-6);
             let (lo, hi) = (lo - pad, hi + pad);
             let mut chart = ChartBuilder::on(panel)
@@ -172,7 +182,11 @@ impl Figure for CompareFigure<'_> {
                 .draw()
                 .map_err(de)?;
             for (axle, intervals) in contacts.iter().enumerate() {
-                let shade = if axle == 0 { BLACK.mix(0.07) } else { BLUE.mix(0.07) };
+                let shade = if axle == 0 {
+                    BLACK.mix(0.07)
+                } else {
+                    BLUE.mix(0.07)
+                };
                 for &(a, b) in intervals {
                     chart
                         .draw_series(std::iter::once(Rectangle::new(
@@ -214,7 +228,9 @@ impl Figure for CompareFigure<'_> {
                 )))
                 .map_err(de)?
                 .label("wheel on an obstacle (grey: front, blue: rear)")
-                .legend(|(x, y)| Rectangle::new([(x, y - 6), (x + 24, y + 6)], BLACK.mix(0.15).filled()));
+                .legend(|(x, y)| {
+                    Rectangle::new([(x, y - 6), (x + 24, y + 6)], BLACK.mix(0.15).filled())
+                });
             chart
                 .draw_series(std::iter::once(Rectangle::new(
                     [(0.0, lo), (0.0, lo)],
@@ -222,7 +238,9 @@ impl Figure for CompareFigure<'_> {
                 )))
                 .map_err(de)?
                 .label("wheel airborne (engine)")
-                .legend(|(x, y)| Rectangle::new([(x, y - 6), (x + 24, y + 6)], RED.mix(0.3).filled()));
+                .legend(|(x, y)| {
+                    Rectangle::new([(x, y - 6), (x + 24, y + 6)], RED.mix(0.3).filled())
+                });
             chart
                 .configure_series_labels()
                 .position(SeriesLabelPosition::UpperRight)

@@ -33,16 +33,33 @@ fn modes_json_keys_and_values() {
     assert_eq!(&top[..3], ["modes", "axles", "criteria"]);
     let modes = v["modes"].as_array().unwrap();
     assert_eq!(modes.len(), 2);
-    let keys: Vec<&str> = modes[0].as_object().unwrap().keys().map(|k| k.as_str()).collect();
+    let keys: Vec<&str> = modes[0]
+        .as_object()
+        .unwrap()
+        .keys()
+        .map(|k| k.as_str())
+        .collect();
     assert_eq!(
         &keys[..6],
-        ["kind", "frequency_hz", "damped_frequency_hz", "damping_ratio", "amplitude_ratio_m", "node_x_m"]
+        [
+            "kind",
+            "frequency_hz",
+            "damped_frequency_hz",
+            "damping_ratio",
+            "amplitude_ratio_m",
+            "node_x_m"
+        ]
     );
     assert_eq!(modes[0]["kind"], "pitch");
     assert!((modes[0]["frequency_hz"].as_f64().unwrap() - 2.023).abs() < 5e-4);
     assert!((modes[1]["node_x_m"].as_f64().unwrap() - 1.554).abs() < 5e-4);
     for axle in ["front", "rear"] {
-        for key in ["stiffness_n_per_m", "damping_ns_per_m", "damping_ratio", "static_load_n"] {
+        for key in [
+            "stiffness_n_per_m",
+            "damping_ns_per_m",
+            "damping_ratio",
+            "static_load_n",
+        ] {
             assert!(v["axles"][axle][key].is_number(), "{axle}.{key}");
         }
     }
@@ -51,7 +68,10 @@ fn modes_json_keys_and_values() {
     assert!((front - 103.5 * 9.81 * 0.630 / 1.338).abs() < 1e-9);
     for c in v["criteria"].as_array().unwrap() {
         let keys: Vec<&str> = c.as_object().unwrap().keys().map(|k| k.as_str()).collect();
-        assert_eq!(&keys[..6], ["name", "value", "min", "max", "pass", "source"]);
+        assert_eq!(
+            &keys[..6],
+            ["name", "value", "min", "max", "pass", "source"]
+        );
     }
     let merling = v["criteria"]
         .as_array()
@@ -69,7 +89,15 @@ fn modes_table_and_usage_errors() {
     assert_eq!(out.status.code(), Some(0));
     let text = String::from_utf8(out.stdout).unwrap();
     assert!(text.contains("pitch") && text.contains("2.023") && text.contains("behind"));
-    assert_eq!(halfcar(&["modes"]).status.code(), Some(2), "missing argument");
-    assert_eq!(halfcar(&["nonsense"]).status.code(), Some(2), "unknown subcommand");
+    assert_eq!(
+        halfcar(&["modes"]).status.code(),
+        Some(2),
+        "missing argument"
+    );
+    assert_eq!(
+        halfcar(&["nonsense"]).status.code(),
+        Some(2),
+        "unknown subcommand"
+    );
     assert_eq!(halfcar(&["--help"]).status.code(), Some(0));
 }

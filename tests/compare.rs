@@ -28,7 +28,11 @@ fn halfcar(args: &[&str]) -> std::process::Output {
 fn free_vibration_agrees() {
     let c = compare(&scene("free-vibration"), &CompareOptions::default()).unwrap();
     let m = &c.metrics;
-    eprintln!("free vibration: NRMSE heave {:.4} %, pitch {:.4} %", m.nrmse_heave * 100.0, m.nrmse_pitch * 100.0);
+    eprintln!(
+        "free vibration: NRMSE heave {:.4} %, pitch {:.4} %",
+        m.nrmse_heave * 100.0,
+        m.nrmse_pitch * 100.0
+    );
     assert!(m.nrmse_heave <= 0.01 && m.nrmse_pitch <= 0.01, "{m:?}");
     assert!(m.linear_valid, "{:?}", m.reasons);
     assert!(m.reasons.is_empty() && m.lift_off.is_empty());
@@ -65,7 +69,9 @@ fn log_at_20_kmh_is_outside_the_linear_model() {
     let m = &c.metrics;
     for wheel in ["front", "rear"] {
         assert!(
-            m.lift_off.iter().any(|l| l.wheel == wheel && l.max_gap_m > 0.1),
+            m.lift_off
+                .iter()
+                .any(|l| l.wheel == wheel && l.max_gap_m > 0.1),
             "{wheel} wheel should fly: {:?}",
             m.lift_off
         );
@@ -77,7 +83,10 @@ fn log_at_20_kmh_is_outside_the_linear_model() {
     assert!(m.reasons.iter().any(|r| r.contains("front wheel airborne")));
     assert!(m.reasons.iter().any(|r| r.contains("rear wheel airborne")));
     assert!(m.reasons.iter().any(|r| r.contains("NRMSE of heave")));
-    assert!(m.reasons.iter().any(|r| r.contains("pitch") && r.contains('°')));
+    assert!(m
+        .reasons
+        .iter()
+        .any(|r| r.contains("pitch") && r.contains('°')));
 }
 
 /// Over the gentle bump, faster means harsher: the envelope's rate grows with speed and the
@@ -118,11 +127,20 @@ fn error_grows_with_speed_and_lift_off_starts() {
     // Beyond it, the error must never fall as the speed rises, and it must grow tenfold.
     const FLOOR_WOBBLE: f64 = 0.0005;
     for w in rows.windows(2) {
-        assert!(w[1].1 > w[0].1 - FLOOR_WOBBLE, "error should grow with speed: {rows:?}");
+        assert!(
+            w[1].1 > w[0].1 - FLOOR_WOBBLE,
+            "error should grow with speed: {rows:?}"
+        );
     }
     assert!(rows[rows.len() - 1].1 > 10.0 * rows[0].1, "{rows:?}");
-    let onset = rows.iter().position(|r| r.2).expect("lift-off within 30 km/h");
-    assert!(rows[onset..].iter().all(|r| r.2), "lift-off persists: {rows:?}");
+    let onset = rows
+        .iter()
+        .position(|r| r.2)
+        .expect("lift-off within 30 km/h");
+    assert!(
+        rows[onset..].iter().all(|r| r.2),
+        "lift-off persists: {rows:?}"
+    );
     assert!(onset > 0, "no lift-off at walking pace: {rows:?}");
     eprintln!("lift-off begins at {} km/h", rows[onset].0);
     assert!(rows[onset].0 <= 20.0, "DESIGN.md: lifts by 20 km/h");
@@ -145,7 +163,11 @@ fn engine_is_converged_in_the_step() {
     let every_other = |x: &[f64]| x.iter().step_by(2).copied().collect::<Vec<_>>();
     let dh = nrmse(&every_other(&fine.heave_m), &coarse.heave_m);
     let dp = nrmse(&every_other(&fine.pitch_rad), &coarse.pitch_rad);
-    eprintln!("1 ms vs 0.5 ms: heave {:.4} %, pitch {:.4} %", dh * 100.0, dp * 100.0);
+    eprintln!(
+        "1 ms vs 0.5 ms: heave {:.4} %, pitch {:.4} %",
+        dh * 100.0,
+        dp * 100.0
+    );
     assert!(dh < 0.03 / 10.0 && dp < 0.03 / 10.0, "{dh} {dp}");
 }
 
@@ -164,12 +186,25 @@ fn cli_json_plot_and_csv() {
         "--csv",
         csv.to_str().unwrap(),
     ]);
-    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let keys: Vec<&str> = v.as_object().unwrap().keys().map(|k| k.as_str()).collect();
     assert_eq!(
         &keys[..7],
-        ["nrmse_heave", "nrmse_pitch", "engine", "linear", "lift_off", "linear_valid", "reasons"]
+        [
+            "nrmse_heave",
+            "nrmse_pitch",
+            "engine",
+            "linear",
+            "lift_off",
+            "linear_valid",
+            "reasons"
+        ]
     );
     for model in ["engine", "linear"] {
         assert!(v[model]["peak_heave_m"].is_number() && v[model]["peak_pitch_rad"].is_number());
@@ -182,21 +217,34 @@ fn cli_json_plot_and_csv() {
     assert!(first.starts_with("t_s,engine_heave_m,linear_heave_m,linear_measured_heave_m"));
     assert_eq!(header.lines().count(), 3002, "header + 3001 samples");
 
-    let out = halfcar(&["compare", "scenes/free-vibration.toml", "--plot", svg.to_str().unwrap()]);
+    let out = halfcar(&[
+        "compare",
+        "scenes/free-vibration.toml",
+        "--plot",
+        svg.to_str().unwrap(),
+    ]);
     assert_eq!(out.status.code(), Some(0));
     assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));
     assert!(String::from_utf8_lossy(&out.stdout).contains("linear model valid: yes"));
 
     let log = halfcar(&["compare", "scenes/baja-log.toml"]);
     let text = String::from_utf8_lossy(&log.stdout);
-    assert!(text.contains("linear model valid: no") && text.contains("airborne"), "{text}");
+    assert!(
+        text.contains("linear model valid: no") && text.contains("airborne"),
+        "{text}"
+    );
 }
 
 #[test]
 fn cli_bad_input_exits_2_and_writes_nothing() {
     let dir = tempfile::tempdir().unwrap();
     let bad = dir.path().join("plot.jpg");
-    let out = halfcar(&["compare", "scenes/gentle-bump.toml", "--plot", bad.to_str().unwrap()]);
+    let out = halfcar(&[
+        "compare",
+        "scenes/gentle-bump.toml",
+        "--plot",
+        bad.to_str().unwrap(),
+    ]);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains(".png or .svg"));
     let out = halfcar(&["compare", "scenes/gentle-bump.toml", "--max-pitch-deg=-3"]);
@@ -211,7 +259,13 @@ fn cli_bad_input_exits_2_and_writes_nothing() {
 /// heave only just, and its lift-off is what makes it invalid either way.
 #[test]
 fn threshold_flag_changes_the_reasons() {
-    let strict = halfcar(&["compare", "scenes/gentle-bump.toml", "--json", "--nrmse-threshold-percent", "0.01"]);
+    let strict = halfcar(&[
+        "compare",
+        "scenes/gentle-bump.toml",
+        "--json",
+        "--nrmse-threshold-percent",
+        "0.01",
+    ]);
     let v: serde_json::Value = serde_json::from_slice(&strict.stdout).unwrap();
     assert_eq!(v["linear_valid"], false);
     assert!(v["reasons"][0].as_str().unwrap().contains("NRMSE"));
@@ -234,7 +288,12 @@ fn cli_compare_record_has_the_linear_prediction() {
         "--csv",
         csv.to_str().unwrap(),
     ]);
-    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let bytes = std::fs::read(&mcap_path).unwrap();
     let table = std::fs::read_to_string(&csv).unwrap();
     let rows: Vec<Vec<f64>> = table
@@ -250,7 +309,9 @@ fn cli_compare_record_has_the_linear_prediction() {
         }
         let v: serde_json::Value = serde_json::from_slice(&m.data).unwrap();
         let k = (m.log_time as f64 / 1e6).round() as usize; // 1 ms step: the sample index
-        let linear_heave = v["linear"]["heave_m"].as_f64().expect("linear beside engine");
+        let linear_heave = v["linear"]["heave_m"]
+            .as_f64()
+            .expect("linear beside engine");
         assert!((linear_heave - rows[k][2]).abs() < 1e-12, "t {k} ms");
         assert!((v["heave_m"].as_f64().unwrap() - rows[k][1]).abs() < 1e-12);
         signals += 1;

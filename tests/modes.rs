@@ -120,9 +120,18 @@ fn gillespie_uncoupled_case() {
     assert!(bounce.node_x_m.abs() > 1e9, "bounce centre at infinity");
     let zb = (cf + cr) / (2.0 * ((kf + kr) * m).sqrt());
     let zp = (cf * lf * lf + cr * lr * lr) / (2.0 * ((kf * lf * lf + kr * lr * lr) * j).sqrt());
-    assert!(rel(bounce.damping_ratio, zb) < 1e-9, "{} vs {zb}", bounce.damping_ratio);
+    assert!(
+        rel(bounce.damping_ratio, zb) < 1e-9,
+        "{} vs {zb}",
+        bounce.damping_ratio
+    );
     assert!(rel(pitch.damping_ratio, zp) < 1e-9);
-    assert!(rel(bounce.damped_frequency_hz, wb * (1.0 - zb * zb).sqrt() / TAU) < 1e-9);
+    assert!(
+        rel(
+            bounce.damped_frequency_hz,
+            wb * (1.0 - zb * zb).sqrt() / TAU
+        ) < 1e-9
+    );
 }
 
 fn arb_vehicle() -> impl Strategy<Value = Vehicle> {

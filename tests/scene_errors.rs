@@ -71,18 +71,28 @@ fn empty_and_binary_files() {
     rejects("", &["empty"]);
     rejects("  \n# only a comment\n", &["empty"]);
     let dir = tempfile::tempdir().unwrap();
-    let p = write(dir.path(), "bin.toml", &[0x89, b'P', b'N', b'G', 0, 1, 2, 0xff]);
+    let p = write(
+        dir.path(),
+        "bin.toml",
+        &[0x89, b'P', b'N', b'G', 0, 1, 2, 0xff],
+    );
     rejects_path(&p, &["not a text file"]);
 }
 
 #[test]
 fn toml_syntax_has_line_and_column() {
-    rejects(&edit("mass_kg = 103.5", "mass_kg = = 103.5"), &["line 8", "column"]);
+    rejects(
+        &edit("mass_kg = 103.5", "mass_kg = = 103.5"),
+        &["line 8", "column"],
+    );
 }
 
 #[test]
 fn wrong_type() {
-    rejects(&edit("mass_kg = 103.5", "mass_kg = \"heavy\""), &["line 8", "invalid type"]);
+    rejects(
+        &edit("mass_kg = 103.5", "mass_kg = \"heavy\""),
+        &["line 8", "invalid type"],
+    );
 }
 
 #[test]
@@ -99,13 +109,22 @@ fn unknown_key_suggests_the_nearest() {
 
 #[test]
 fn missing_key() {
-    rejects(&edit("pitch_inertia_kg_m2 = 64.35\n", ""), &["missing field `pitch_inertia_kg_m2`"]);
-    rejects(&GOOD.replacen("name = ", "# name = ", 1), &["missing field `name`"]);
+    rejects(
+        &edit("pitch_inertia_kg_m2 = 64.35\n", ""),
+        &["missing field `pitch_inertia_kg_m2`"],
+    );
+    rejects(
+        &GOOD.replacen("name = ", "# name = ", 1),
+        &["missing field `name`"],
+    );
 }
 
 #[test]
 fn nan_and_infinity() {
-    rejects(&edit("mass_kg = 103.5", "mass_kg = nan"), &["`vehicle.mass_kg`", "NaN", "finite"]);
+    rejects(
+        &edit("mass_kg = 103.5", "mass_kg = nan"),
+        &["`vehicle.mass_kg`", "NaN", "finite"],
+    );
     rejects(
         &edit("stiffness_n_per_m = 9859.46", "stiffness_n_per_m = inf"),
         &["`vehicle.front.stiffness_n_per_m`", "finite"],
@@ -114,7 +133,10 @@ fn nan_and_infinity() {
 
 #[test]
 fn out_of_range_names_key_value_and_range() {
-    rejects(&edit("mass_kg = 103.5", "mass_kg = -5.0"), &["`vehicle.mass_kg` = -5", "allowed: > 0"]);
+    rejects(
+        &edit("mass_kg = 103.5", "mass_kg = -5.0"),
+        &["`vehicle.mass_kg` = -5", "allowed: > 0"],
+    );
     rejects(
         &edit("speed_kmh = 20.0", "speed_kmh = -1.0"),
         &["`run.speed_kmh` = -1", "allowed: >= 0"],
@@ -149,16 +171,29 @@ fn damping_both_or_neither() {
 fn obstacle_kind_and_keys() {
     rejects(
         &edit("kind = \"log\"", "kind = \"logg\""),
-        &["`obstacle.0.kind` = \"logg\"", "did you mean \"log\"", "pothole"],
+        &[
+            "`obstacle.0.kind` = \"logg\"",
+            "did you mean \"log\"",
+            "pothole",
+        ],
     );
     rejects(
         &edit("diameter_m = 0.4", "height_m = 0.4"),
-        &["`obstacle.0.height_m` does not apply to a log", "at_m, diameter_m"],
+        &[
+            "`obstacle.0.height_m` does not apply to a log",
+            "at_m, diameter_m",
+        ],
     );
-    rejects(&edit("diameter_m = 0.4\n", ""), &["obstacle.0", "missing `diameter_m`"]);
+    rejects(
+        &edit("diameter_m = 0.4\n", ""),
+        &["obstacle.0", "missing `diameter_m`"],
+    );
 }
 
 #[test]
 fn step_count_over_the_limit() {
-    rejects(&edit("timestep_s = 0.001", "timestep_s = 1e-9"), &["3000000000 steps", "limit"]);
+    rejects(
+        &edit("timestep_s = 0.001", "timestep_s = 1e-9"),
+        &["3000000000 steps", "limit"],
+    );
 }

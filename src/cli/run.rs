@@ -81,8 +81,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             } else {
                 engine::Columns::Summary
             };
-            let run =
-                engine::run_observed_keeping(&scene, columns, &mut |s| rec.observe(s, None))?;
+            let run = engine::run_observed_keeping(&scene, columns, &mut |s| rec.observe(s, None))?;
             rec.commit()?;
             run
         }

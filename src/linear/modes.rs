@@ -148,7 +148,8 @@ pub fn modes(v: &Vehicle) -> Vec<Mode> {
     let pairing: [Option<usize>; 2] = match damped.len() {
         0 => [None, None],
         1 => {
-            let first = mac(&shape_cols[0], &damped[0].shape) >= mac(&shape_cols[1], &damped[0].shape);
+            let first =
+                mac(&shape_cols[0], &damped[0].shape) >= mac(&shape_cols[1], &damped[0].shape);
             if first {
                 [Some(0), None]
             } else {
@@ -156,8 +157,10 @@ pub fn modes(v: &Vehicle) -> Vec<Mode> {
             }
         }
         _ => {
-            let straight = mac(&shape_cols[0], &damped[0].shape) + mac(&shape_cols[1], &damped[1].shape);
-            let crossed = mac(&shape_cols[0], &damped[1].shape) + mac(&shape_cols[1], &damped[0].shape);
+            let straight =
+                mac(&shape_cols[0], &damped[0].shape) + mac(&shape_cols[1], &damped[1].shape);
+            let crossed =
+                mac(&shape_cols[0], &damped[1].shape) + mac(&shape_cols[1], &damped[0].shape);
             if straight >= crossed {
                 [Some(0), Some(1)]
             } else {

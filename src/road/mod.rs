@@ -20,20 +20,45 @@ pub enum Shape {
     /// A solid circle (the log's cross-section) of `radius_m`, centre at (`centre_s_m`, radius).
     Circle { centre_s_m: f64, radius_m: f64 },
     /// A haversine bump h/2·(1 − cos 2π(s − start)/L).
-    Haversine { start_s_m: f64, height_m: f64, length_m: f64 },
+    Haversine {
+        start_s_m: f64,
+        height_m: f64,
+        length_m: f64,
+    },
     /// A half sine h·sin(π(s − start)/L) (the pulse's road equivalent).
-    HalfSine { start_s_m: f64, height_m: f64, length_m: f64 },
+    HalfSine {
+        start_s_m: f64,
+        height_m: f64,
+        length_m: f64,
+    },
     /// A vertical step of `height_m` (negative = down) at `start_s_m`, level after.
     Step { start_s_m: f64, height_m: f64 },
     /// A rectangular hole `depth_m` deep from `start_s_m` for `length_m`.
-    Pothole { start_s_m: f64, depth_m: f64, length_m: f64 },
+    Pothole {
+        start_s_m: f64,
+        depth_m: f64,
+        length_m: f64,
+    },
     /// A linear rise of `height_m` over `length_m`, level after.
-    Ramp { start_s_m: f64, height_m: f64, length_m: f64 },
+    Ramp {
+        start_s_m: f64,
+        height_m: f64,
+        length_m: f64,
+    },
     /// `count` waves A·(1 − cos 2π(s − start)/λ).
-    Washboard { start_s_m: f64, amplitude_m: f64, wavelength_m: f64, count: u32 },
+    Washboard {
+        start_s_m: f64,
+        amplitude_m: f64,
+        wavelength_m: f64,
+        count: u32,
+    },
     /// A sampled profile: `heights[j]` at `start_s_m + j·dx_m`, linear between samples, 0
     /// outside (random roads and measured profiles).
-    Samples { start_s_m: f64, dx_m: f64, heights: Arc<[f64]> },
+    Samples {
+        start_s_m: f64,
+        dx_m: f64,
+        heights: Arc<[f64]>,
+    },
 }
 
 impl Shape {
@@ -59,7 +84,11 @@ impl Shape {
                 centre_s_m: at_m + diameter_m / 2.0,
                 radius_m: diameter_m / 2.0,
             },
-            Obstacle::Bump { at_m, height_m, length_m } => Shape::Haversine {
+            Obstacle::Bump {
+                at_m,
+                height_m,
+                length_m,
+            } => Shape::Haversine {
                 start_s_m: at_m,
                 height_m,
                 length_m,
@@ -68,23 +97,41 @@ impl Shape {
                 start_s_m: at_m,
                 height_m,
             },
-            Obstacle::Pothole { at_m, depth_m, length_m } => Shape::Pothole {
+            Obstacle::Pothole {
+                at_m,
+                depth_m,
+                length_m,
+            } => Shape::Pothole {
                 start_s_m: at_m,
                 depth_m,
                 length_m,
             },
-            Obstacle::Ramp { at_m, height_m, length_m } => Shape::Ramp {
+            Obstacle::Ramp {
+                at_m,
+                height_m,
+                length_m,
+            } => Shape::Ramp {
                 start_s_m: at_m,
                 height_m,
                 length_m,
             },
-            Obstacle::Washboard { at_m, amplitude_m, wavelength_m, count } => Shape::Washboard {
+            Obstacle::Washboard {
+                at_m,
+                amplitude_m,
+                wavelength_m,
+                count,
+            } => Shape::Washboard {
                 start_s_m: at_m,
                 amplitude_m,
                 wavelength_m,
                 count,
             },
-            Obstacle::Random { at_m, length_m, class_k, seed } => {
+            Obstacle::Random {
+                at_m,
+                length_m,
+                class_k,
+                seed,
+            } => {
                 let (dx_m, heights) = random::random_road(class_k, length_m, seed);
                 Shape::Samples {
                     start_s_m: at_m,
@@ -92,7 +139,12 @@ impl Shape {
                     heights,
                 }
             }
-            Obstacle::Pulse { amplitude_m, omega_rad_s, start_s, .. } => {
+            Obstacle::Pulse {
+                amplitude_m,
+                omega_rad_s,
+                start_s,
+                ..
+            } => {
                 if speed_m_s <= 0.0 {
                     return None;
                 }
@@ -109,18 +161,45 @@ impl Shape {
     /// their change is complete.
     pub fn extent_s_m(&self) -> (f64, f64) {
         match *self {
-            Shape::Circle { centre_s_m, radius_m } => (centre_s_m - radius_m, centre_s_m + radius_m),
-            Shape::Haversine { start_s_m, length_m, .. }
-            | Shape::HalfSine { start_s_m, length_m, .. }
-            | Shape::Pothole { start_s_m, length_m, .. }
-            | Shape::Ramp { start_s_m, length_m, .. } => (start_s_m, start_s_m + length_m),
+            Shape::Circle {
+                centre_s_m,
+                radius_m,
+            } => (centre_s_m - radius_m, centre_s_m + radius_m),
+            Shape::Haversine {
+                start_s_m,
+                length_m,
+                ..
+            }
+            | Shape::HalfSine {
+                start_s_m,
+                length_m,
+                ..
+            }
+            | Shape::Pothole {
+                start_s_m,
+                length_m,
+                ..
+            }
+            | Shape::Ramp {
+                start_s_m,
+                length_m,
+                ..
+            } => (start_s_m, start_s_m + length_m),
             Shape::Step { start_s_m, .. } => (start_s_m, start_s_m),
-            Shape::Washboard { start_s_m, wavelength_m, count, .. } => {
-                (start_s_m, start_s_m + wavelength_m * count as f64)
-            }
-            Shape::Samples { start_s_m, dx_m, ref heights } => {
-                (start_s_m, start_s_m + dx_m * heights.len().saturating_sub(1) as f64)
-            }
+            Shape::Washboard {
+                start_s_m,
+                wavelength_m,
+                count,
+                ..
+            } => (start_s_m, start_s_m + wavelength_m * count as f64),
+            Shape::Samples {
+                start_s_m,
+                dx_m,
+                ref heights,
+            } => (
+                start_s_m,
+                start_s_m + dx_m * heights.len().saturating_sub(1) as f64,
+            ),
         }
     }
 
@@ -128,7 +207,10 @@ impl Shape {
     pub fn height_m(&self, s_m: f64) -> f64 {
         use std::f64::consts::{PI, TAU};
         match *self {
-            Shape::Circle { centre_s_m, radius_m } => {
+            Shape::Circle {
+                centre_s_m,
+                radius_m,
+            } => {
                 let dx = s_m - centre_s_m;
                 if dx.abs() <= radius_m {
                     radius_m + (radius_m * radius_m - dx * dx).sqrt()
@@ -136,7 +218,11 @@ impl Shape {
                     0.0
                 }
             }
-            Shape::Haversine { start_s_m, height_m, length_m } => {
+            Shape::Haversine {
+                start_s_m,
+                height_m,
+                length_m,
+            } => {
                 let u = s_m - start_s_m;
                 if (0.0..=length_m).contains(&u) {
                     height_m / 2.0 * (1.0 - (TAU * u / length_m).cos())
@@ -144,7 +230,11 @@ impl Shape {
                     0.0
                 }
             }
-            Shape::HalfSine { start_s_m, height_m, length_m } => {
+            Shape::HalfSine {
+                start_s_m,
+                height_m,
+                length_m,
+            } => {
                 let u = s_m - start_s_m;
                 if (0.0..=length_m).contains(&u) {
                     height_m * (PI * u / length_m).sin()
@@ -152,14 +242,21 @@ impl Shape {
                     0.0
                 }
             }
-            Shape::Step { start_s_m, height_m } => {
+            Shape::Step {
+                start_s_m,
+                height_m,
+            } => {
                 if s_m >= start_s_m {
                     height_m
                 } else {
                     0.0
                 }
             }
-            Shape::Pothole { start_s_m, depth_m, length_m } => {
+            Shape::Pothole {
+                start_s_m,
+                depth_m,
+                length_m,
+            } => {
                 let u = s_m - start_s_m;
                 if u > 0.0 && u < length_m {
                     -depth_m
@@ -167,7 +264,11 @@ impl Shape {
                     0.0
                 }
             }
-            Shape::Ramp { start_s_m, height_m, length_m } => {
+            Shape::Ramp {
+                start_s_m,
+                height_m,
+                length_m,
+            } => {
                 let u = s_m - start_s_m;
                 if u <= 0.0 {
                     0.0
@@ -177,7 +278,12 @@ impl Shape {
                     height_m * u / length_m
                 }
             }
-            Shape::Washboard { start_s_m, amplitude_m, wavelength_m, count } => {
+            Shape::Washboard {
+                start_s_m,
+                amplitude_m,
+                wavelength_m,
+                count,
+            } => {
                 let u = s_m - start_s_m;
                 if u >= 0.0 && u <= wavelength_m * count as f64 {
                     amplitude_m * (1.0 - (TAU * u / wavelength_m).cos())
@@ -185,7 +291,11 @@ impl Shape {
                     0.0
                 }
             }
-            Shape::Samples { start_s_m, dx_m, ref heights } => {
+            Shape::Samples {
+                start_s_m,
+                dx_m,
+                ref heights,
+            } => {
                 let u = (s_m - start_s_m) / dx_m;
                 let last = heights.len().saturating_sub(1);
                 if !(u >= 0.0 && u <= last as f64) || heights.is_empty() {

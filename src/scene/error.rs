@@ -66,7 +66,9 @@ pub enum SceneError {
         allowed: String,
     },
     /// Both or neither of the two damping keys.
-    #[error("[vehicle.{axle}] give exactly one of `damping_ns_per_m` and `damping_ratio` ({found})")]
+    #[error(
+        "[vehicle.{axle}] give exactly one of `damping_ns_per_m` and `damping_ratio` ({found})"
+    )]
     Damping {
         /// `front` or `rear`.
         axle: &'static str,

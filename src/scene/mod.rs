@@ -83,25 +83,57 @@ pub enum Obstacle {
     /// A cylinder of `diameter_m` lying across the track, resting on the ground.
     Log { at_m: f64, diameter_m: f64 },
     /// A haversine bump: h/2·(1 − cos 2πs/L) for 0 ≤ s ≤ L.
-    Bump { at_m: f64, height_m: f64, length_m: f64 },
+    Bump {
+        at_m: f64,
+        height_m: f64,
+        length_m: f64,
+    },
     /// A sharp step of `height_m` (negative = down) that stays for the rest of the road.
     Step { at_m: f64, height_m: f64 },
     /// A rectangular hole of `depth_m` and `length_m` with vertical walls.
-    Pothole { at_m: f64, depth_m: f64, length_m: f64 },
+    Pothole {
+        at_m: f64,
+        depth_m: f64,
+        length_m: f64,
+    },
     /// A straight rise of `height_m` over `length_m`, level after it.
-    Ramp { at_m: f64, height_m: f64, length_m: f64 },
+    Ramp {
+        at_m: f64,
+        height_m: f64,
+        length_m: f64,
+    },
     /// `count` full waves A·(1 − cos 2πs/λ): crests 2A high, never below the ground.
-    Washboard { at_m: f64, amplitude_m: f64, wavelength_m: f64, count: u32 },
+    Washboard {
+        at_m: f64,
+        amplitude_m: f64,
+        wavelength_m: f64,
+        count: u32,
+    },
     /// The paper's input, prescribed at the wheel centres: A·sin(ω(t − start)) for
     /// 0 ≤ t − start ≤ π/ω at the front, the same `rear_lag_s` later at the rear.
-    Pulse { amplitude_m: f64, omega_rad_s: f64, start_s: f64, rear_lag_s: f64 },
+    Pulse {
+        amplitude_m: f64,
+        omega_rad_s: f64,
+        start_s: f64,
+        rear_lag_s: f64,
+    },
     /// An ISO 8608 random road of `length_m` from `at_m`, of class `class_k` (1 = A … 8 = H),
     /// generated for `seed` ([`crate::road::random`]).
-    Random { at_m: f64, length_m: f64, class_k: u8, seed: u64 },
+    Random {
+        at_m: f64,
+        length_m: f64,
+        class_k: u8,
+        seed: u64,
+    },
     /// A measured profile from a CSV of `x_m,height_m` ([`crate::road::profile`]), its first
     /// row at `at_m`, resampled to `heights` every `dx_m`. `file` is the path as resolved
     /// against the scene file's directory.
-    Profile { at_m: f64, file: PathBuf, dx_m: f64, heights: std::sync::Arc<[f64]> },
+    Profile {
+        at_m: f64,
+        file: PathBuf,
+        dx_m: f64,
+        heights: std::sync::Arc<[f64]>,
+    },
 }
 
 impl Obstacle {

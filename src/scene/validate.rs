@@ -21,7 +21,10 @@ const OBSTACLE_KEYS: &[(&str, &[&str])] = &[
     ("step", &["at_m", "height_m"]),
     ("pothole", &["at_m", "depth_m", "length_m"]),
     ("ramp", &["at_m", "height_m", "length_m"]),
-    ("washboard", &["at_m", "amplitude_m", "wavelength_m", "count"]),
+    (
+        "washboard",
+        &["at_m", "amplitude_m", "wavelength_m", "count"],
+    ),
     (
         "pulse",
         &["amplitude_m", "omega_rad_s", "start_s", "rear_lag_s"],
@@ -76,12 +79,7 @@ fn check(key: &str, value: f64, bound: Bound) -> Result<f64, SceneError> {
     Ok(value)
 }
 
-fn check_opt(
-    key: &str,
-    value: Option<f64>,
-    bound: Bound,
-    default: f64,
-) -> Result<f64, SceneError> {
+fn check_opt(key: &str, value: Option<f64>, bound: Bound, default: f64) -> Result<f64, SceneError> {
     value.map_or(Ok(default), |v| check(key, v, bound))
 }
 
@@ -371,8 +369,7 @@ fn obstacle(
         "random" => {
             use crate::road::random::{grid_intervals, CLASSES, MAX_DX_M, MAX_SAMPLES};
             let length_m = need("length_m", o.length_m, Bound::Positive)?;
-            if grid_intervals(length_m) >= MAX_SAMPLES && length_m / MAX_SAMPLES as f64 > MAX_DX_M
-            {
+            if grid_intervals(length_m) >= MAX_SAMPLES && length_m / MAX_SAMPLES as f64 > MAX_DX_M {
                 return Err(SceneError::OutOfRange {
                     key: format!("obstacle.{index}.length_m"),
                     value: length_m,
@@ -380,12 +377,15 @@ fn obstacle(
                 });
             }
             let letters: Vec<String> = CLASSES.iter().map(|c| format!("\"{c}\"")).collect();
-            let class = o.class.as_deref().ok_or_else(|| SceneError::MissingObstacleKey {
-                index,
-                kind,
-                key: "class",
-                allowed: allowed_words.clone(),
-            })?;
+            let class = o
+                .class
+                .as_deref()
+                .ok_or_else(|| SceneError::MissingObstacleKey {
+                    index,
+                    kind,
+                    key: "class",
+                    allowed: allowed_words.clone(),
+                })?;
             let class_k = CLASSES
                 .iter()
                 .position(|c| class.len() == 1 && class.starts_with(*c))
@@ -414,12 +414,15 @@ fn obstacle(
             }
         }
         "profile" => {
-            let name = o.file.as_deref().ok_or_else(|| SceneError::MissingObstacleKey {
-                index,
-                kind,
-                key: "file",
-                allowed: allowed_words.clone(),
-            })?;
+            let name = o
+                .file
+                .as_deref()
+                .ok_or_else(|| SceneError::MissingObstacleKey {
+                    index,
+                    kind,
+                    key: "file",
+                    allowed: allowed_words.clone(),
+                })?;
             let file = base_dir.join(name);
             let profile = crate::road::profile::load(&file).map_err(|e| SceneError::BadChoice {
                 key: format!("obstacle.{index}.file"),
@@ -496,7 +499,10 @@ fn engine(raw: Option<&EngineFile>) -> Result<EngineSettings, SceneError> {
         wheel_shape: choice(
             "engine.wheel_shape",
             e.wheel_shape.as_deref(),
-            &[("ball", WheelShape::Ball), ("cylinder", WheelShape::Cylinder)],
+            &[
+                ("ball", WheelShape::Ball),
+                ("cylinder", WheelShape::Cylinder),
+            ],
             d.wheel_shape,
         )?,
         wheel_width_m: check_opt(
