@@ -254,7 +254,8 @@ fn metrics(
         engine: e,
         linear: l,
         linear_measured: m,
-        lift_off_duration_s: lift_off.iter().map(|l| l.end_s - l.start_s).sum(),
+        // A fold from +0.0: an empty f64 `sum()` is −0.0, which JSON would print as such.
+        lift_off_duration_s: lift_off.iter().fold(0.0, |a, l| a + (l.end_s - l.start_s)),
         max_lift_off_gap_m: lift_off.iter().fold(0.0, |a, l| a.max(l.max_gap_m)),
         lift_off,
         max_pitch_deg: max_pitch_rad.to_degrees(),

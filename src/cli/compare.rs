@@ -25,12 +25,9 @@ pub struct Args {
     /// Write the aligned time series as CSV.
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
-    /// NRMSE above which the linear model is judged invalid, percent.
-    #[arg(long, value_name = "PERCENT", default_value_t = 5.0)]
-    pub nrmse_threshold_percent: f64,
-    /// Largest pitch for the small-angle assumption, degrees.
-    #[arg(long, value_name = "DEG", default_value_t = 10.0)]
-    pub max_pitch_deg: f64,
+    /// The verdict's thresholds.
+    #[command(flatten)]
+    pub verdict: VerdictArgs,
     /// Record the engine run, with the linear prediction beside it, to an MCAP file for
     /// Foxglove (written atomically).
     #[arg(long, value_name = "FILE.mcap")]
@@ -40,7 +37,18 @@ pub struct Args {
     pub record_hz: f64,
 }
 
-impl Args {
+/// The thresholds of the `linear_valid` verdict, shared by `compare` and `sweep`.
+#[derive(Debug, clap::Args)]
+pub struct VerdictArgs {
+    /// NRMSE above which the linear model is judged invalid, percent.
+    #[arg(long, value_name = "PERCENT", default_value_t = 5.0)]
+    pub nrmse_threshold_percent: f64,
+    /// Largest pitch for the small-angle assumption, degrees.
+    #[arg(long, value_name = "DEG", default_value_t = 10.0)]
+    pub max_pitch_deg: f64,
+}
+
+impl VerdictArgs {
     /// The verdict's thresholds, checked.
     pub fn options(&self) -> Result<CompareOptions, UsageError> {
         let t = self.nrmse_threshold_percent;
@@ -55,10 +63,6 @@ impl Args {
                 "--max-pitch-deg {p}: allowed > 0 and < 90 (degrees)"
             )));
         }
-        let hz = self.record_hz;
-        if !(hz.is_finite() && hz > 0.0) {
-            return Err(UsageError(format!("--record-hz {hz}: allowed > 0 (Hz)")));
-        }
         Ok(CompareOptions {
             nrmse_threshold: t / 100.0,
             max_pitch_rad: p.to_radians(),
@@ -67,7 +71,11 @@ impl Args {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let options = args.options()?;
+    let options = args.verdict.options()?;
+    let hz = args.record_hz;
+    if !(hz.is_finite() && hz > 0.0) {
+        return Err(UsageError(format!("--record-hz {hz}: allowed > 0 (Hz)")).into());
+    }
     if let Some(p) = &args.plot {
         plot::format_of(p).map_err(|e| UsageError(e.to_string()))?;
     }

@@ -3,7 +3,6 @@
 
 use super::UsageError;
 use anyhow::{Context, Result};
-use halfcar::compare::CompareOptions;
 use halfcar::plot;
 use halfcar::sweep::{check_metric, Axis, Shard, Sweep, SweepError, SweepFigure};
 use halfcar::Scene;
@@ -58,42 +57,18 @@ pub struct Args {
     /// repeated sweeps give byte-identical CSVs.
     #[arg(long)]
     pub no_timing: bool,
-    /// NRMSE above which the linear model is judged invalid, percent.
-    #[arg(long, value_name = "PERCENT", default_value_t = 5.0)]
-    pub nrmse_threshold_percent: f64,
-    /// Largest pitch for the small-angle assumption, degrees.
-    #[arg(long, value_name = "DEG", default_value_t = 10.0)]
-    pub max_pitch_deg: f64,
+    /// The verdict's thresholds, as in `halfcar compare`.
+    #[command(flatten)]
+    pub verdict: super::compare::VerdictArgs,
 }
 
 fn usage(e: SweepError) -> UsageError {
     UsageError(e.to_string())
 }
 
-impl Args {
-    fn options(&self) -> Result<CompareOptions, UsageError> {
-        let t = self.nrmse_threshold_percent;
-        if !(t.is_finite() && t > 0.0) {
-            return Err(UsageError(format!(
-                "--nrmse-threshold-percent {t}: allowed > 0 (percent)"
-            )));
-        }
-        let p = self.max_pitch_deg;
-        if !(p.is_finite() && p > 0.0 && p < 90.0) {
-            return Err(UsageError(format!(
-                "--max-pitch-deg {p}: allowed > 0 and < 90 (degrees)"
-            )));
-        }
-        Ok(CompareOptions {
-            nrmse_threshold: t / 100.0,
-            max_pitch_rad: p.to_radians(),
-        })
-    }
-}
-
 pub fn run(args: Args) -> Result<()> {
     // Everything is checked before any point runs.
-    let options = args.options()?;
+    let options = args.verdict.options()?;
     let axes = args
         .set
         .iter()
