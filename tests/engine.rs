@@ -437,3 +437,76 @@ fn divergence_names_time_and_body() {
         other => panic!("expected divergence, got {other:?}"),
     }
 }
+
+/// The cheapest settings measured that keep the accuracy above: 2 solver iterations and no
+/// stabilization pass (`[engine] solver_iterations = 2`, `stabilization_iterations = 0`),
+/// the configuration whose step cost is compared with MuJoCo's in the README. (1 iteration
+/// keeps free vibration within 0.1 % but lets the undamped energy wander by 3.3 %, over the
+/// 2 % bound; with 2 iterations it stays within 1.94 %.) The same
+/// bounds as the default-settings tests: free vibration within 1 % NRMSE of exp(A t) x0,
+/// ring-down frequencies within 1 % of `modes`, undamped energy within 2 % over 10 s, and the
+/// log still throws the car (both wheels off the ground for over 0.2 s, CG up over 0.3 m).
+#[test]
+fn fast_settings_keep_the_accuracy() {
+    const FAST: &str = "[engine]\nsolver_iterations = 2\nstabilization_iterations = 0";
+    let s = free_scene(DAMPED, "", 3.0, FAST);
+    let (heave, pitch, _) = free_nrmse(&s);
+    eprintln!("fast: free vibration NRMSE heave {heave:.5}, pitch {pitch:.5}");
+    assert!(heave < 0.01 && pitch < 0.01, "{heave} {pitch}");
+
+    let s = free_scene(UNDAMPED, "", 10.0, FAST);
+    let run = engine::run(&s).unwrap();
+    let v = s.vehicle;
+    let energy = |k: usize| {
+        let mut e = 0.5 * v.mass_kg * run.heave_velocity_m_s[k].powi(2)
+            + 0.5 * v.pitch_inertia_kg_m2 * run.pitch_velocity_rad_s[k].powi(2)
+            + v.mass_kg * GRAVITY_M_S2 * run.heave_m[k];
+        for axle in AxleId::BOTH {
+            let d = run.wheel(axle).deflection_m[k];
+            e += 0.5 * v.axle(axle).stiffness_n_per_m * d * d + v.static_load_n(axle) * d;
+        }
+        e
+    };
+    let e0 = energy(0);
+    let worst = (0..=run.steps)
+        .map(|k| (energy(k) - e0).abs() / e0)
+        .fold(0.0, f64::max);
+    eprintln!("fast: undamped energy drift {:.4} %", 100.0 * worst);
+    assert!(worst < 0.02, "energy drift {worst}");
+    for mode in modes(&v) {
+        let eta: Vec<f64> = run
+            .heave_m
+            .iter()
+            .zip(&run.pitch_rad)
+            .map(|(y, th)| {
+                mode.shape[0] * v.mass_kg * y + mode.shape[1] * v.pitch_inertia_kg_m2 * th
+            })
+            .collect();
+        let crossings: Vec<f64> = (1..eta.len())
+            .filter(|&k| (eta[k - 1] < 0.0) != (eta[k] < 0.0))
+            .map(|k| {
+                let f = eta[k - 1] / (eta[k - 1] - eta[k]);
+                run.t_s[k - 1] + f * (run.t_s[k] - run.t_s[k - 1])
+            })
+            .collect();
+        let f = (crossings.len() - 1) as f64 / (2.0 * (crossings.last().unwrap() - crossings[0]));
+        let err = (f - mode.frequency_hz) / mode.frequency_hz;
+        eprintln!(
+            "fast: {:?} mode {f:.4} Hz ({:+.3} %)",
+            mode.kind,
+            100.0 * err
+        );
+        assert!(err.abs() < 0.01);
+    }
+
+    let run = engine::run(&log_scene(20.0, 3.0, FAST)).unwrap();
+    for axle in AxleId::BOTH {
+        assert!(run
+            .lift_off
+            .iter()
+            .any(|l| l.wheel == axle && l.end_s - l.start_s > 0.2 && l.max_gap_m > 0.2));
+    }
+    let peak_rise = run.heave_m.iter().fold(f64::MIN, |m, v| m.max(*v));
+    eprintln!("fast: log peak heave {peak_rise:.3} m");
+    assert!(peak_rise > 0.3);
+}

@@ -99,6 +99,7 @@ impl Simulation {
         let ip = &mut world.integration_parameters;
         ip.dt = scene.run.timestep_s as f32;
         ip.num_solver_iterations = e.solver_iterations;
+        ip.num_internal_stabilization_iterations = e.stabilization_iterations;
         ip.contact_softness = SpringCoefficients::new(
             e.contact_natural_frequency_hz as f32,
             e.contact_damping_ratio as f32,

@@ -432,6 +432,10 @@ fn metadata(scene: &Scene, options: &RecordOptions, rate_hz: f64) -> BTreeMap<St
     put("engine", "rapier3d 0.36 (f32)".to_string());
     put("solver_iterations", e.solver_iterations.to_string());
     put(
+        "stabilization_iterations",
+        e.stabilization_iterations.to_string(),
+    );
+    put(
         "contact_natural_frequency_hz",
         e.contact_natural_frequency_hz.to_string(),
     );

@@ -93,6 +93,7 @@ pub struct EngineFile {
     pub wheel_width_m: Option<f64>,
     pub friction: Option<f64>,
     pub solver_iterations: Option<i64>,
+    pub stabilization_iterations: Option<i64>,
     pub contact_natural_frequency_hz: Option<f64>,
     pub contact_damping_ratio: Option<f64>,
     pub max_drive_torque_nm: Option<f64>,

@@ -186,6 +186,9 @@ pub struct EngineSettings {
     pub friction: f64,
     /// Rapier solver iterations (substeps) per step. Default 4.
     pub solver_iterations: usize,
+    /// Rapier's stabilization iterations per solver iteration (the bias-free pass that takes
+    /// back the velocity used to correct penetration). Default 1, Rapier's own; 0 is cheaper.
+    pub stabilization_iterations: usize,
     /// Contact natural frequency, Hz (Rapier's `contact_natural_frequency`). Default 300: at
     /// Rapier's own 30 Hz a 2 kg wheel sinks 1.75 mm into the road under the static load and
     /// free vibration departs from the linear model by 7.5 % NRMSE (measured, tests/engine.rs).
@@ -204,6 +207,7 @@ impl Default for EngineSettings {
             wheel_width_m: 0.2,
             friction: 1.0,
             solver_iterations: 4,
+            stabilization_iterations: 1,
             contact_natural_frequency_hz: 300.0,
             contact_damping_ratio: 10.0,
             max_drive_torque_nm: 400.0,

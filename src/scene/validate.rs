@@ -489,6 +489,17 @@ fn engine(raw: Option<&EngineFile>) -> Result<EngineSettings, SceneError> {
             })
         }
     };
+    let stabilization_iterations = match e.stabilization_iterations {
+        None => d.stabilization_iterations,
+        Some(n) if (0..=64).contains(&n) => n as usize,
+        Some(n) => {
+            return Err(SceneError::OutOfRange {
+                key: "engine.stabilization_iterations".into(),
+                value: n as f64,
+                allowed: "an integer from 0 to 64".into(),
+            })
+        }
+    };
     Ok(EngineSettings {
         drive: choice(
             "engine.drive",
@@ -518,6 +529,7 @@ fn engine(raw: Option<&EngineFile>) -> Result<EngineSettings, SceneError> {
             d.friction,
         )?,
         solver_iterations,
+        stabilization_iterations,
         contact_natural_frequency_hz: check_opt(
             "engine.contact_natural_frequency_hz",
             e.contact_natural_frequency_hz,
