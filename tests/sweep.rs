@@ -414,3 +414,44 @@ fn library_errors_name_the_point() {
     assert!(error.contains("run.timestep_s"), "{error}");
     assert_eq!(Shard::parse("3/3").unwrap().range(20), 13..20);
 }
+
+/// A swept scene finds its `profile` CSV beside the scene file, as a loaded scene does, not
+/// in the current directory.
+#[test]
+fn profile_files_resolve_beside_the_swept_scene() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("road.csv"),
+        "x_m,height_m\n0.5,0\n1.0,0.03\n1.5,0\n",
+    )
+    .unwrap();
+    let text = SHORT_LOG.replace(
+        "kind = \"log\"\nat_m = 0.5\ndiameter_m = 0.4",
+        "kind = \"profile\"\nfile = \"road.csv\"",
+    );
+    assert!(text.contains("profile"), "test setup");
+    let scene = dir.path().join("scene.toml");
+    std::fs::write(&scene, text).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_halfcar"))
+        .args([
+            "sweep",
+            scene.to_str().unwrap(),
+            "--set",
+            "run.speed_kmh=5,10",
+            "--no-timing",
+        ])
+        .current_dir(std::env::temp_dir())
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_eq!(
+        String::from_utf8_lossy(&out.stdout).lines().count(),
+        3,
+        "header + 2 points"
+    );
+}

@@ -278,8 +278,8 @@ pub fn run_observed_keeping(
 ) -> Result<EngineRun, EngineError> {
     let mut sim = Simulation::new(scene)?;
     let steps = sim.steps();
-    let mut rec = Recorder::new(steps, sim.road().clone(), scene, columns);
-    rec.push(sim.sample());
+    let mut collector = Collector::new(steps, sim.road().clone(), scene, columns);
+    collector.push(sim.sample());
     observer(sim.sample());
     let mut stepping = std::time::Duration::ZERO;
     for _ in 0..steps {
@@ -287,11 +287,11 @@ pub fn run_observed_keeping(
         let result = sim.step();
         stepping += t0.elapsed();
         let sample = result?;
-        rec.push(sample);
+        collector.push(sample);
         observer(sample);
     }
     let climbed = sim.climbed();
-    Ok(rec.finish(
+    Ok(collector.finish(
         steps,
         stepping.as_secs_f64() * 1e6 / steps.max(1) as f64,
         climbed,
@@ -315,7 +315,7 @@ fn close(closed: &mut Vec<LiftOff>, l: LiftOff) {
 }
 
 /// Collects samples into columns and lift-off intervals.
-struct Recorder {
+struct Collector {
     run: EngineRun,
     road: crate::road::Road,
     radius_m: [f64; 2],
@@ -325,8 +325,8 @@ struct Recorder {
     all: bool,
 }
 
-impl Recorder {
-    fn new(steps: usize, road: crate::road::Road, scene: &Scene, columns: Columns) -> Recorder {
+impl Collector {
+    fn new(steps: usize, road: crate::road::Road, scene: &Scene, columns: Columns) -> Collector {
         let all = columns == Columns::All;
         let col = || Vec::with_capacity(steps + 1);
         let opt = || Vec::with_capacity(if all { steps + 1 } else { 0 });
@@ -338,7 +338,7 @@ impl Recorder {
             contact: opt(),
             normal_force_n: opt(),
         };
-        Recorder {
+        Collector {
             run: EngineRun {
                 t_s: col(),
                 heave_m: col(),

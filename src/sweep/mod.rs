@@ -14,7 +14,7 @@
 //!
 //! Each point is the scene file's TOML document with the point's values set in it, then
 //! loaded like a file: the same serde stage (unknown keys denied) and the same
-//! [`crate::scene::validate`]. [`Sweep::new`] does this for every point before any run, so a
+//! [`crate::scene::validate_in`]. [`Sweep::new`] does this for every point before any run, so a
 //! bad value fails the sweep before work starts, with the key and the value named.
 //!
 //! Setting one of an axle's two damping keys (`damping_ratio`, `damping_ns_per_m`) removes the
@@ -33,7 +33,7 @@ use crate::compare::{compare, CompareOptions, Comparison};
 use crate::engine::EngineError;
 use crate::output::Table;
 use crate::scene::file::SceneFile;
-use crate::scene::{validate, LoadError, Scene, SceneError};
+use crate::scene::{validate_in, LoadError, Scene, SceneError};
 use rayon::prelude::*;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
@@ -573,7 +573,9 @@ impl Sweep {
                     point_err(message)
                 }
             })?;
-        validate(&raw).map_err(|e| {
+        // Relative `profile` files are found beside the scene file, as when it is loaded.
+        let base_dir = self.path.parent().unwrap_or(Path::new(""));
+        validate_in(&raw, base_dir).map_err(|e| {
             let message = match e {
                 SceneError::Parse { message, .. } => message,
                 other => other.to_string(),
