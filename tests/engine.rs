@@ -86,6 +86,56 @@ fn free_nrmse(scene: &Scene) -> (f64, f64, EngineRun) {
 /// series compliance 0.3 % of k_f.
 const STIFF: &str = "[engine]\ncontact_natural_frequency_hz = 300.0";
 
+/// Largest relative deviation of the suspension energy from its initial value over a run:
+/// E = ½Mẏ² + ½J θ̇² + Σ (½ k d² + F₀ d) + M g y (d the deflection from equilibrium, F₀ the
+/// static load; the linear terms are the preload's and gravity's, which cancel to first
+/// order).
+fn energy_drift(run: &EngineRun, v: &halfcar::Vehicle) -> f64 {
+    let energy = |k: usize| {
+        let mut e = 0.5 * v.mass_kg * run.heave_velocity_m_s[k].powi(2)
+            + 0.5 * v.pitch_inertia_kg_m2 * run.pitch_velocity_rad_s[k].powi(2)
+            + v.mass_kg * GRAVITY_M_S2 * run.heave_m[k];
+        for axle in AxleId::BOTH {
+            let d = run.wheel(axle).deflection_m[k];
+            e += 0.5 * v.axle(axle).stiffness_n_per_m * d * d + v.static_load_n(axle) * d;
+        }
+        e
+    };
+    let e0 = energy(0);
+    (0..=run.steps)
+        .map(|k| (energy(k) - e0).abs() / e0)
+        .fold(0.0, f64::max)
+}
+
+/// Each mode's ring-down frequency in an undamped run, from the zero crossings of its modal
+/// coordinate η = vᵀ M q: (mode, engine frequency Hz, relative error against `modes`).
+fn ring_down(run: &EngineRun, v: &halfcar::Vehicle) -> Vec<(halfcar::linear::Mode, f64, f64)> {
+    modes(v)
+        .into_iter()
+        .map(|mode| {
+            let eta: Vec<f64> = run
+                .heave_m
+                .iter()
+                .zip(&run.pitch_rad)
+                .map(|(y, th)| {
+                    mode.shape[0] * v.mass_kg * y + mode.shape[1] * v.pitch_inertia_kg_m2 * th
+                })
+                .collect();
+            let crossings: Vec<f64> = (1..eta.len())
+                .filter(|&k| (eta[k - 1] < 0.0) != (eta[k] < 0.0))
+                .map(|k| {
+                    let f = eta[k - 1] / (eta[k - 1] - eta[k]);
+                    run.t_s[k - 1] + f * (run.t_s[k] - run.t_s[k - 1])
+                })
+                .collect();
+            assert!(crossings.len() > 10, "{} crossings", crossings.len());
+            let span = crossings.last().unwrap() - crossings[0];
+            let f = (crossings.len() - 1) as f64 / (2.0 * span);
+            (mode, f, (f - mode.frequency_hz) / mode.frequency_hz)
+        })
+        .collect()
+}
+
 /// Sample times are k·timestep for k = 0..=steps; streaming `Simulation::step` gives the
 /// same samples as `run`, and stepping past the end is an error.
 #[test]
@@ -270,27 +320,7 @@ fn hub_below_cg_adds_geometric_pitch_stiffness() {
 fn ring_down_frequencies_match_modes() {
     let s = free_scene(UNDAMPED, "", 5.0, STIFF);
     let run = engine::run(&s).unwrap();
-    let v = s.vehicle;
-    for mode in modes(&v) {
-        let eta: Vec<f64> = run
-            .heave_m
-            .iter()
-            .zip(&run.pitch_rad)
-            .map(|(y, th)| {
-                mode.shape[0] * v.mass_kg * y + mode.shape[1] * v.pitch_inertia_kg_m2 * th
-            })
-            .collect();
-        let mut crossings = Vec::new();
-        for k in 1..eta.len() {
-            if (eta[k - 1] < 0.0) != (eta[k] < 0.0) {
-                let f = eta[k - 1] / (eta[k - 1] - eta[k]);
-                crossings.push(run.t_s[k - 1] + f * (run.t_s[k] - run.t_s[k - 1]));
-            }
-        }
-        assert!(crossings.len() > 10, "{} crossings", crossings.len());
-        let span = crossings.last().unwrap() - crossings[0];
-        let f = (crossings.len() - 1) as f64 / (2.0 * span);
-        let err = (f - mode.frequency_hz) / mode.frequency_hz;
+    for (mode, f, err) in ring_down(&run, &s.vehicle) {
         eprintln!(
             "{:?} mode: engine {f:.4} Hz, linear {:.4} Hz ({:+.3} %)",
             mode.kind,
@@ -310,25 +340,8 @@ fn ring_down_frequencies_match_modes() {
 fn undamped_energy_is_conserved() {
     let s = free_scene(UNDAMPED, "", 10.0, STIFF);
     let run = engine::run(&s).unwrap();
-    let v = s.vehicle;
-    let energy = |k: usize| {
-        let mut e = 0.5 * v.mass_kg * run.heave_velocity_m_s[k].powi(2)
-            + 0.5 * v.pitch_inertia_kg_m2 * run.pitch_velocity_rad_s[k].powi(2)
-            + v.mass_kg * GRAVITY_M_S2 * run.heave_m[k];
-        for axle in AxleId::BOTH {
-            let d = run.wheel(axle).deflection_m[k];
-            e += 0.5 * v.axle(axle).stiffness_n_per_m * d * d + v.static_load_n(axle) * d;
-        }
-        e
-    };
-    let e0 = energy(0);
-    let worst = (0..=run.steps)
-        .map(|k| (energy(k) - e0).abs() / e0)
-        .fold(0.0, f64::max);
-    eprintln!(
-        "undamped 10 s: E0 = {e0:.4} J, worst drift {:.4} %",
-        100.0 * worst
-    );
+    let worst = energy_drift(&run, &s.vehicle);
+    eprintln!("undamped 10 s: worst energy drift {:.4} %", 100.0 * worst);
     assert!(worst < 0.02, "energy drift {worst}");
 }
 
@@ -456,41 +469,10 @@ fn fast_settings_keep_the_accuracy() {
 
     let s = free_scene(UNDAMPED, "", 10.0, FAST);
     let run = engine::run(&s).unwrap();
-    let v = s.vehicle;
-    let energy = |k: usize| {
-        let mut e = 0.5 * v.mass_kg * run.heave_velocity_m_s[k].powi(2)
-            + 0.5 * v.pitch_inertia_kg_m2 * run.pitch_velocity_rad_s[k].powi(2)
-            + v.mass_kg * GRAVITY_M_S2 * run.heave_m[k];
-        for axle in AxleId::BOTH {
-            let d = run.wheel(axle).deflection_m[k];
-            e += 0.5 * v.axle(axle).stiffness_n_per_m * d * d + v.static_load_n(axle) * d;
-        }
-        e
-    };
-    let e0 = energy(0);
-    let worst = (0..=run.steps)
-        .map(|k| (energy(k) - e0).abs() / e0)
-        .fold(0.0, f64::max);
+    let worst = energy_drift(&run, &s.vehicle);
     eprintln!("fast: undamped energy drift {:.4} %", 100.0 * worst);
     assert!(worst < 0.02, "energy drift {worst}");
-    for mode in modes(&v) {
-        let eta: Vec<f64> = run
-            .heave_m
-            .iter()
-            .zip(&run.pitch_rad)
-            .map(|(y, th)| {
-                mode.shape[0] * v.mass_kg * y + mode.shape[1] * v.pitch_inertia_kg_m2 * th
-            })
-            .collect();
-        let crossings: Vec<f64> = (1..eta.len())
-            .filter(|&k| (eta[k - 1] < 0.0) != (eta[k] < 0.0))
-            .map(|k| {
-                let f = eta[k - 1] / (eta[k - 1] - eta[k]);
-                run.t_s[k - 1] + f * (run.t_s[k] - run.t_s[k - 1])
-            })
-            .collect();
-        let f = (crossings.len() - 1) as f64 / (2.0 * (crossings.last().unwrap() - crossings[0]));
-        let err = (f - mode.frequency_hz) / mode.frequency_hz;
+    for (mode, f, err) in ring_down(&run, &s.vehicle) {
         eprintln!(
             "fast: {:?} mode {f:.4} Hz ({:+.3} %)",
             mode.kind,
