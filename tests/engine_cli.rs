@@ -1,5 +1,8 @@
 //! `halfcar run` through the real binary: the --json keys, the CSV, and the exit codes.
 
+#[macro_use]
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -16,20 +19,9 @@ fn scene_path(name: &str) -> PathBuf {
         .join(name)
 }
 
-const SHORT_LOG: &str = r#"
-name = "short log run"
-[vehicle]
-mass_kg = 103.5
-pitch_inertia_kg_m2 = 64.35
-[vehicle.front]
-cg_distance_m = 0.708
-stiffness_n_per_m = 9859.46
-damping_ratio = 0.4
-[vehicle.rear]
-cg_distance_m = 0.630
-stiffness_n_per_m = 18402.70
-damping_ratio = 0.4
-[run]
+const SHORT_LOG: &str = paper_car!(
+    "short log run",
+    r#"[run]
 speed_kmh = 20.0
 duration_s = 1.0
 timestep_s = 0.001
@@ -37,7 +29,8 @@ timestep_s = 0.001
 kind = "log"
 at_m = 1.0
 diameter_m = 0.4
-"#;
+"#
+);
 
 #[test]
 fn json_summary_has_the_interface_keys_in_order() {

@@ -4,6 +4,9 @@
 //! Reference: ISO 8608:2016 §5 and Table 1: G_d(n) = G_d(n₀)(n/n₀)^−2, n₀ = 0.1 cycles/m,
 //! G_d(n₀) = 16·4^(k−1)·10⁻⁶ m³ (A: 16, B: 64, C: 256 … ×10⁻⁶ m³).
 
+#[macro_use]
+mod common;
+
 use halfcar::road::random::{self, class_psd_m3, fft_in_place};
 use halfcar::road::{Road, Shape};
 use halfcar::scene::Obstacle;
@@ -146,20 +149,9 @@ fn the_road_shape_is_the_tapered_profile_and_starts_and_ends_level() {
     }
 }
 
-const SCENE: &str = r#"
-name = "random road"
-[vehicle]
-mass_kg = 103.5
-pitch_inertia_kg_m2 = 64.35
-[vehicle.front]
-cg_distance_m = 0.708
-stiffness_n_per_m = 9859.46
-damping_ratio = 0.4
-[vehicle.rear]
-cg_distance_m = 0.630
-stiffness_n_per_m = 18402.70
-damping_ratio = 0.4
-[run]
+const SCENE: &str = paper_car!(
+    "random road",
+    r#"[run]
 speed_kmh = 20.0
 duration_s = 3.0
 timestep_s = 0.002
@@ -169,7 +161,8 @@ at_m = 1.0
 length_m = 20.0
 class = "C"
 seed = 11
-"#;
+"#
+);
 
 #[test]
 fn a_random_obstacle_reaches_the_linear_model_and_the_engine() {

@@ -2,6 +2,9 @@
 //! counts against duration × rate, monotonic log times, heave equal to the engine's own run,
 //! byte-identical files, metadata, and atomic output through the CLI.
 
+#[macro_use]
+mod common;
+
 use halfcar::engine;
 use halfcar::record::{
     LinearPoint, RecordFile, RecordOptions, Recorder, FRAME_CHASSIS, FRAME_WORLD, TOPIC_CAR,
@@ -14,20 +17,9 @@ use std::io::Cursor;
 use std::path::Path;
 use std::process::{Command, Output};
 
-const SHORT_LOG: &str = r#"
-name = "short log run"
-[vehicle]
-mass_kg = 103.5
-pitch_inertia_kg_m2 = 64.35
-[vehicle.front]
-cg_distance_m = 0.708
-stiffness_n_per_m = 9859.46
-damping_ratio = 0.4
-[vehicle.rear]
-cg_distance_m = 0.630
-stiffness_n_per_m = 18402.70
-damping_ratio = 0.4
-[run]
+const SHORT_LOG: &str = paper_car!(
+    "short log run",
+    r#"[run]
 speed_kmh = 20.0
 duration_s = 1.0
 timestep_s = 0.001
@@ -35,7 +27,8 @@ timestep_s = 0.001
 kind = "log"
 at_m = 1.0
 diameter_m = 0.4
-"#;
+"#
+);
 
 fn scene(text: &str) -> Scene {
     Scene::from_toml_str(text, Path::new("test.toml")).expect("a valid scene")

@@ -3,6 +3,9 @@
 //! plot, and bad `--set` input refused before any work, naming the key and the value. Also the
 //! library's `Sweep` against `compare` run by hand.
 
+#[macro_use]
+mod common;
+
 use halfcar::compare::{compare, CompareOptions};
 use halfcar::scene::Scene;
 use halfcar::sweep::{Axis, Shard, Sweep, SweepError};
@@ -10,20 +13,9 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 /// The paper's car over a log, short and coarse so a debug build stays fast.
-const SHORT_LOG: &str = r#"
-name = "short log sweep"
-[vehicle]
-mass_kg = 103.5
-pitch_inertia_kg_m2 = 64.35
-[vehicle.front]
-cg_distance_m = 0.708
-stiffness_n_per_m = 9859.46
-damping_ratio = 0.4
-[vehicle.rear]
-cg_distance_m = 0.630
-stiffness_n_per_m = 18402.70
-damping_ratio = 0.4
-[run]
+const SHORT_LOG: &str = paper_car!(
+    "short log sweep",
+    r#"[run]
 speed_kmh = 20.0
 duration_s = 1.0
 timestep_s = 0.002
@@ -31,7 +23,8 @@ timestep_s = 0.002
 kind = "log"
 at_m = 0.5
 diameter_m = 0.4
-"#;
+"#
+);
 
 /// The 2 × 10 grid: two log diameters (outer) × ten speeds (inner).
 const GRID: [&str; 4] = [
