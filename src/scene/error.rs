@@ -121,6 +121,18 @@ pub enum SceneError {
         /// The choices.
         allowed: String,
     },
+    /// A `profile` obstacle's CSV file is missing or malformed.
+    #[error(
+        "`obstacle.{index}.file` = \"{file}\": {error}; a profile is a CSV of x_m,height_m rows"
+    )]
+    Profile {
+        /// Index of the obstacle, from 0.
+        index: usize,
+        /// The file as written in the scene.
+        file: String,
+        /// What is wrong with it: the CSV's path, the line and the fault.
+        error: crate::road::profile::ProfileError,
+    },
     /// `duration_s / timestep_s` is more steps than the limit.
     #[error("`run.duration_s` / `run.timestep_s` = {steps} steps, over the limit of {limit}; lengthen the timestep or shorten the run")]
     TooManySteps {

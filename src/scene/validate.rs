@@ -424,11 +424,12 @@ fn obstacle(
                     allowed: allowed_words.clone(),
                 })?;
             let file = base_dir.join(name);
-            let profile = crate::road::profile::load(&file).map_err(|e| SceneError::BadChoice {
-                key: format!("obstacle.{index}.file"),
-                value: name.to_string(),
-                allowed: format!("a CSV of x_m,height_m rows, but {e}"),
-            })?;
+            let profile =
+                crate::road::profile::load(&file).map_err(|error| SceneError::Profile {
+                    index,
+                    file: name.to_string(),
+                    error,
+                })?;
             let at_m = match o.at_m {
                 Some(v) => check(&format!("obstacle.{index}.at_m"), v, Bound::NonNegative)?,
                 None => {
