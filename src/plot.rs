@@ -110,6 +110,23 @@ pub fn render(path: &Path, size: (u32, u32), figure: &impl Figure) -> Result<(),
     })
 }
 
+/// Draws a chart's series legend in the project's style (white box, grey border) at
+/// `position`, with text `font_px` high.
+pub fn draw_legend<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    position: SeriesLabelPosition,
+    font_px: u32,
+) -> Result<(), String> {
+    chart
+        .configure_series_labels()
+        .position(position)
+        .label_font(("sans-serif", font_px))
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK.mix(0.4))
+        .draw()
+        .map_err(de)
+}
+
 /// Stringifies a plotters drawing error.
 pub fn de<E: std::fmt::Display>(e: E) -> String {
     e.to_string()
@@ -241,14 +258,7 @@ impl Figure for CompareFigure<'_> {
                 .legend(|(x, y)| {
                     Rectangle::new([(x, y - 6), (x + 24, y + 6)], RED.mix(0.3).filled())
                 });
-            chart
-                .configure_series_labels()
-                .position(SeriesLabelPosition::UpperRight)
-                .label_font(("sans-serif", 14))
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK.mix(0.4))
-                .draw()
-                .map_err(de)?;
+            draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 14)?;
         }
         Ok(())
     }

@@ -3,7 +3,7 @@
 use crate::comfort;
 use crate::linear::frf::FrequencyResponse;
 use crate::linear::{Mode, ModeKind};
-use crate::plot::{de, Figure};
+use crate::plot::{de, draw_legend, Figure};
 use crate::vehicle::Vehicle;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -156,14 +156,7 @@ impl Figure for ModeShapesFigure<'_> {
                     .label("oscillation centre (node)")
                     .legend(|(x, y)| Circle::new((x + 10, y), 5, RED.filled()));
             }
-            chart
-                .configure_series_labels()
-                .position(SeriesLabelPosition::UpperLeft)
-                .label_font(("sans-serif", 12))
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK.mix(0.4))
-                .draw()
-                .map_err(de)?;
+            draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 12)?;
         }
         Ok(())
     }
@@ -214,14 +207,7 @@ impl Figure for RoadInputFigure<'_> {
                     PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(3))
                 });
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .label_font(("sans-serif", 14))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.4))
-            .draw()
-            .map_err(de)?;
+        draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 14)?;
         Ok(())
     }
 }
@@ -305,14 +291,7 @@ impl Figure for FrfFigure<'_> {
                     });
                 }
             }
-            chart
-                .configure_series_labels()
-                .position(SeriesLabelPosition::UpperRight)
-                .label_font(("sans-serif", 13))
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK.mix(0.4))
-                .draw()
-                .map_err(de)?;
+            draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 13)?;
         }
         Ok(())
     }
@@ -412,14 +391,7 @@ impl Figure for ComfortFigure<'_> {
                     PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(3))
                 });
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .label_font(("sans-serif", 13))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.4))
-            .draw()
-            .map_err(de)?;
+        draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 13)?;
         // W_k.
         let mut chart = ChartBuilder::on(&panels[2])
             .margin(10)
@@ -460,14 +432,7 @@ impl Figure for ComfortFigure<'_> {
                 });
             }
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::LowerLeft)
-            .label_font(("sans-serif", 13))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.4))
-            .draw()
-            .map_err(de)?;
+        draw_legend(&mut chart, SeriesLabelPosition::LowerLeft, 13)?;
         Ok(())
     }
 }

@@ -7,7 +7,7 @@
 //! [`LIFT_OFF_GAP_M`].
 
 use super::{Axis, SweepResults};
-use crate::plot::{de, Figure};
+use crate::plot::{de, draw_legend, Figure};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -495,14 +495,7 @@ impl SweepFigure<'_> {
             .map_err(de)?
             .label("NaN / diverged")
             .legend(|(x, y)| Cross::new((x + 12, y), 6, NAN_GREY.stroke_width(3)));
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperLeft)
-            .label_font(("sans-serif", 14))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.4))
-            .draw()
-            .map_err(de)?;
+        draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 14)?;
         Ok(())
     }
 }
