@@ -1,5 +1,6 @@
 //! Step cost of the engine model: the 40 cm log scene (scenes/baja-log.toml) at 1, 2, 4 and
-//! 8 solver iterations, and ball against cylinder wheels. One criterion iteration is one
+//! 8 solver iterations, the default against the fast settings, and ball against cylinder
+//! wheels. One criterion iteration is one
 //! `Simulation::step` (world step plus probes); the world is rebuilt, untimed, when a run
 //! ends. Compare with benches/peers/mujoco_step.py in the same session.
 
@@ -42,6 +43,20 @@ fn solver_iterations(c: &mut Criterion) {
     group.finish();
 }
 
+/// The settings the README compares with MuJoCo: Rapier's defaults (4 iterations, 1
+/// stabilization pass) against the cheapest that pass every accuracy test
+/// (`tests/engine.rs`, `fast_settings_keep_the_accuracy`: 1 iteration, no stabilization).
+fn settings(c: &mut Criterion) {
+    let mut group = c.benchmark_group("log_step_settings");
+    for (name, iterations, stabilization) in [("default_4_1", 4, 1), ("fast_1_0", 1, 0)] {
+        let mut scene = log_scene();
+        scene.engine.solver_iterations = iterations;
+        scene.engine.stabilization_iterations = stabilization;
+        group.bench_function(name, |b| b.iter_custom(|iters| time_steps(&scene, iters)));
+    }
+    group.finish();
+}
+
 fn wheel_shapes(c: &mut Criterion) {
     let mut group = c.benchmark_group("log_step_wheel");
     for (name, shape) in [
@@ -63,6 +78,6 @@ criterion_group! {
     config = Criterion::default()
         .warm_up_time(Duration::from_secs(1))
         .measurement_time(Duration::from_secs(3));
-    targets = solver_iterations, wheel_shapes
+    targets = settings, solver_iterations, wheel_shapes
 }
 criterion_main!(benches);

@@ -451,17 +451,18 @@ fn divergence_names_time_and_body() {
     }
 }
 
-/// The cheapest settings measured that keep the accuracy above: 2 solver iterations and no
-/// stabilization pass (`[engine] solver_iterations = 2`, `stabilization_iterations = 0`),
-/// the configuration whose step cost is compared with MuJoCo's in the README. (1 iteration
-/// keeps free vibration within 0.1 % but lets the undamped energy wander by 3.3 %, over the
-/// 2 % bound; with 2 iterations it stays within 1.94 %.) The same
-/// bounds as the default-settings tests: free vibration within 1 % NRMSE of exp(A t) x0,
-/// ring-down frequencies within 1 % of `modes`, undamped energy within 2 % over 10 s, and the
-/// log still throws the car (both wheels off the ground for over 0.2 s, CG up over 0.3 m).
+/// The cheapest settings measured that keep the accuracy above: 1 solver iteration and no
+/// stabilization pass (`[engine] solver_iterations = 1`, `stabilization_iterations = 0`),
+/// the configuration whose step cost is compared with MuJoCo's in the README. Measured here:
+/// free vibration 0.16 % / 0.24 % NRMSE, undamped energy within 1.53 % over 10 s (the 1 ms
+/// symplectic step's own wander; the spring's 0.1 % numerical damping share drains ~0.3 %),
+/// ring-down within 0.03 %. The same bounds as the default-settings tests: free vibration
+/// within 1 % NRMSE of exp(A t) x0, ring-down frequencies within 1 % of `modes`, undamped
+/// energy within 2 % over 10 s, and the log still throws the car (both wheels off the ground
+/// for over 0.2 s, CG up over 0.3 m).
 #[test]
 fn fast_settings_keep_the_accuracy() {
-    const FAST: &str = "[engine]\nsolver_iterations = 2\nstabilization_iterations = 0";
+    const FAST: &str = "[engine]\nsolver_iterations = 1\nstabilization_iterations = 0";
     let s = free_scene(DAMPED, "", 3.0, FAST);
     let (heave, pitch, _) = free_nrmse(&s);
     eprintln!("fast: free vibration NRMSE heave {heave:.5}, pitch {pitch:.5}");

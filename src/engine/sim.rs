@@ -13,8 +13,12 @@ const DRIVE_FULL_TORQUE_ERROR_M_S: f64 = 0.5;
 const ROAD_MARGIN_M: f64 = 10.0;
 
 /// Smallest share of k·h kept as numerical damping when c is (nearly) zero, so the motor's
-/// coefficients stay finite.
-const MIN_NUMERICAL_DAMPING_SHARE: f64 = 0.01;
+/// coefficients stay finite. Measured on the undamped car over 10 s at 1 ms
+/// (`tests/engine.rs`): at 1 % this damping alone drained 2.9 % of the energy (3.3 % drift in
+/// all at 1 iteration, over the 2 % bound); at 0.1 % the drift is 1.5 % and the ring-down
+/// frequencies are unchanged; at 0.001 % and below the f32 motor row loses the velocity term
+/// to rounding (ring-down off by 0.2 %, at 0.0001 % by 1.2 %).
+const MIN_NUMERICAL_DAMPING_SHARE: f64 = 1e-3;
 
 /// The damping to give Rapier's force-based motor so that the *discrete* spring-damper is the
 /// axle's k and c, N·s/m.
@@ -24,7 +28,7 @@ const MIN_NUMERICAL_DAMPING_SHARE: f64 = 0.01;
 /// the spring plus an extra damping k·h. Measured, that extra damping alone drains 39 % of an
 /// undamped car's energy in 10 s at 1 ms and 4 iterations. Handing the motor c − k·h instead
 /// gives F = −k x − c v': symplectic Euler, which keeps the energy. When c < 1 % of k·h the
-/// motor keeps that 1 % (its coefficients divide by c' + k·h).
+/// motor keeps that 0.1 % (its coefficients divide by c' + k·h).
 pub fn motor_damping(stiffness_n_per_m: f64, damping_ns_per_m: f64, substep_s: f64) -> f64 {
     let kh = stiffness_n_per_m * substep_s;
     damping_ns_per_m.max(MIN_NUMERICAL_DAMPING_SHARE * kh) - kh
@@ -100,6 +104,9 @@ impl Simulation {
         ip.dt = scene.run.timestep_s as f32;
         ip.num_solver_iterations = e.solver_iterations;
         ip.num_internal_stabilization_iterations = e.stabilization_iterations;
+        // No CCD: a wheel moves a few millimetres per step against a radius of tenths of a
+        // metre, so nothing can tunnel; the fast-motion test was 1.8 % of a step's profile (perf).
+        ip.max_ccd_substeps = 0;
         ip.contact_softness = SpringCoefficients::new(
             e.contact_natural_frequency_hz as f32,
             e.contact_damping_ratio as f32,
@@ -202,22 +209,23 @@ impl Simulation {
             let k = a.stiffness_n_per_m;
             let preload_target = -v.static_load_n(axle) / k;
             let damping = motor_damping(k, a.damping_ns_per_m, substep);
-            let mut joint = GenericJointBuilder::new(
-                JointAxesMask::LIN_X
-                    | JointAxesMask::LIN_Z
-                    | JointAxesMask::ANG_X
-                    | JointAxesMask::ANG_Y,
-            )
-            .local_anchor1(Vector::new(anchor.0 as f32, anchor.1 as f32, 0.0))
-            .local_anchor2(Vector::ZERO)
-            .motor_model(JointAxis::LinY, MotorModel::ForceBased)
-            .motor_position(
-                JointAxis::LinY,
-                preload_target as f32,
-                k as f32,
-                damping as f32,
-            )
-            .contacts_enabled(false);
+            // The joint locks the travel's only other planar axis, the chassis' local x. The
+            // out-of-plane axes (z, roll, yaw) are locked on both bodies already (infinite
+            // mass there), so locking them in the joint too would solve three rows that can
+            // never be violated: 23 % of a step at 4 iterations and 11 % at 1 (10.8 → 8.3 µs
+            // and 5.1 → 4.5 µs, `cargo bench --bench step_cost`; accuracy unchanged to 4
+            // digits).
+            let mut joint = GenericJointBuilder::new(JointAxesMask::LIN_X)
+                .local_anchor1(Vector::new(anchor.0 as f32, anchor.1 as f32, 0.0))
+                .local_anchor2(Vector::ZERO)
+                .motor_model(JointAxis::LinY, MotorModel::ForceBased)
+                .motor_position(
+                    JointAxis::LinY,
+                    preload_target as f32,
+                    k as f32,
+                    damping as f32,
+                )
+                .contacts_enabled(false);
             if a.bump_travel_m.is_some() || a.rebound_travel_m.is_some() {
                 let lo = a.rebound_travel_m.map_or(f32::MAX, |t| t as f32);
                 let hi = a.bump_travel_m.map_or(f32::MAX, |t| t as f32);
