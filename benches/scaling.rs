@@ -1,19 +1,22 @@
 //! Step cost with the work: per scene (flat road, a 40 cm log, a washboard, a road of
-//! heightfield bumps), and with the number of cars in one Rapier world (1, 10, 100, 1000 in
-//! separate lanes that never touch) against as many separate one-car worlds.
+//! heightfield bumps), and with the number of cars in one Rapier world against as many
+//! separate one-car worlds, two ways:
+//!
+//! - `cars`: 1, 10, 100, 1000 cars in lanes 2 m apart across the track (z), on one shared
+//!   ground and one shared log, built here with rapier directly the way the engine builds a
+//!   car (scenes/baja-log.toml's car: the paper's mass and pitch inertia, two ball wheels on
+//!   joints that lock the chassis' local x, with a force-based spring-damper motor
+//!   ([`halfcar::engine::motor_damping`]) on the travel, planar locks, sleeping off, the rig
+//!   as a locked chassis x at 20 km/h, 1 ms step, 4 solver iterations, 300 Hz contacts, no
+//!   CCD). No probes. The one-car world is the same builder with N = 1.
+//! - `engine_cars`: the engine's own many-car world, the path sweeps take
+//!   ([`halfcar::engine::Simulation::new_many`]: every car on its own road, in collision
+//!   groups, at most 32), probes included, 1 to 32 cars, against as many one-car
+//!   `Simulation`s. Lanes side by side are not what the engine does: a heightfield's contacts
+//!   round differently away from z = 0, so a car in a lane would not move bit for bit as it
+//!   does alone.
 //!
 //! Solver iterations are benched on the log in benches/step_cost.rs, not here.
-//!
-//! The engine module builds one car per world ([`halfcar::engine::Simulation`]), so the
-//! many-car world is built here with rapier directly, the same way as the engine does, from
-//! the car of scenes/baja-log.toml: a chassis of the paper's mass and pitch inertia, two ball
-//! wheels on joints free along the chassis' y with a force-based spring-damper motor
-//! ([`halfcar::engine::motor_damping`]), planar locks, sleeping off, a kinematic rig carriage
-//! holding the chassis' x at 20 km/h, 1 ms step, 4 solver iterations, 300 Hz contacts. The
-//! probes of `Simulation::step` (poses, contact impulses, gaps) are left out on both sides.
-//! Lanes are 2 m apart across the track (z) on one shared ground and one shared log. The
-//! one-car world of the comparison is the same builder with N = 1, so only the number
-//! of cars per world differs.
 //!
 //! Criterion reports throughput in car-steps per second (elements = cars).
 
@@ -114,6 +117,7 @@ fn many_car_world(scene: &Scene, cars: usize) -> PhysicsWorld {
     let ip = &mut world.integration_parameters;
     ip.dt = scene.run.timestep_s as f32;
     ip.num_solver_iterations = e.solver_iterations;
+    ip.max_ccd_substeps = 0;
     let hz = e.contact_natural_frequency_hz as f32;
     ip.contact_softness = SpringCoefficients::new(hz, e.contact_damping_ratio as f32);
     ip.static_contact_softness = SpringCoefficients::new(2.0 * hz, e.contact_damping_ratio as f32);
@@ -148,7 +152,7 @@ fn many_car_world(scene: &Scene, cars: usize) -> PhysicsWorld {
                     v.mass_kg as f32,
                     Vector::splat(j0),
                 ))
-                .enabled_translations(true, true, false)
+                .enabled_translations(false, true, false)
                 .enabled_rotations(false, false, true)
                 .linvel(Vector::new(speed, 0.0, 0.0))
                 .can_sleep(false),
@@ -181,35 +185,20 @@ fn many_car_world(scene: &Scene, cars: usize) -> PhysicsWorld {
             );
             let k = a.stiffness_n_per_m;
             let damping = motor_damping(k, a.damping_ns_per_m, substep);
-            let joint = GenericJointBuilder::new(
-                JointAxesMask::LIN_X
-                    | JointAxesMask::LIN_Z
-                    | JointAxesMask::ANG_X
-                    | JointAxesMask::ANG_Y,
-            )
-            .local_anchor1(Vector::new(x, r - cg, 0.0))
-            .local_anchor2(Vector::ZERO)
-            .motor_model(JointAxis::LinY, MotorModel::ForceBased)
-            .motor_position(
-                JointAxis::LinY,
-                (-v.static_load_n(axle) / k) as f32,
-                k as f32,
-                damping as f32,
-            )
-            .contacts_enabled(false)
-            .build();
+            let joint = GenericJointBuilder::new(JointAxesMask::LIN_X)
+                .local_anchor1(Vector::new(x, r - cg, 0.0))
+                .local_anchor2(Vector::ZERO)
+                .motor_model(JointAxis::LinY, MotorModel::ForceBased)
+                .motor_position(
+                    JointAxis::LinY,
+                    (-v.static_load_n(axle) / k) as f32,
+                    k as f32,
+                    damping as f32,
+                )
+                .contacts_enabled(false)
+                .build();
             world.impulse_joints.insert(chassis, wheel, joint, true);
         }
-        let carriage = world.insert_body(
-            RigidBodyBuilder::kinematic_velocity_based()
-                .translation(Vector::new(chassis_x, cg, z))
-                .linvel(Vector::new(speed, 0.0, 0.0))
-                .can_sleep(false),
-        );
-        let hold_x = GenericJointBuilder::new(JointAxesMask::LIN_X)
-            .contacts_enabled(false)
-            .build();
-        world.impulse_joints.insert(carriage, chassis, hold_x, true);
     }
     world
 }
@@ -255,11 +244,76 @@ fn cars_per_world(c: &mut Criterion) {
     group.finish();
 }
 
+/// Times `iters` world steps of fresh simulations made by `build` (rebuilt, untimed, when a
+/// run ends).
+fn time_sims(build: &dyn Fn() -> Vec<Simulation>, iters: u64) -> Duration {
+    let mut total = Duration::ZERO;
+    let mut left = iters;
+    while left > 0 {
+        let mut sims = build();
+        let n = (sims[0].steps() as u64).min(left);
+        let t0 = Instant::now();
+        for _ in 0..n {
+            for sim in sims.iter_mut() {
+                sim.step_all().expect("the log run does not diverge");
+            }
+        }
+        total += t0.elapsed();
+        std::hint::black_box(&sims);
+        left -= n;
+    }
+    total
+}
+
+/// The engine's own many-car world, the path sweeps take: `Simulation::new_many` with N
+/// cars on their own roads in one world (collision groups, up to 32), probes included,
+/// against N one-car `Simulation`s. The cars are the log scene at speeds from 5 to 20 km/h.
+fn engine_cars_per_world(c: &mut Criterion) {
+    let mut group = c.benchmark_group("engine_cars");
+    group.sample_size(10);
+    for cars in [1usize, 4, 8, 16, 32] {
+        let scenes: Vec<Scene> = (0..cars)
+            .map(|i| {
+                let mut s = base_scene();
+                s.run.speed_kmh = 5.0 + 15.0 * i as f64 / cars.max(2) as f64;
+                s
+            })
+            .collect();
+        group.throughput(Throughput::Elements(cars as u64));
+        group.bench_with_input(BenchmarkId::new("one_world", cars), &scenes, |b, scenes| {
+            b.iter_custom(|iters| {
+                time_sims(
+                    &|| vec![Simulation::new_many(scenes).expect("the scenes build")],
+                    iters,
+                )
+            })
+        });
+        group.bench_with_input(
+            BenchmarkId::new("separate_worlds", cars),
+            &scenes,
+            |b, scenes| {
+                b.iter_custom(|iters| {
+                    time_sims(
+                        &|| {
+                            scenes
+                                .iter()
+                                .map(|s| Simulation::new(s).expect("the scene builds"))
+                                .collect()
+                        },
+                        iters,
+                    )
+                })
+            },
+        );
+    }
+    group.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default()
         .warm_up_time(Duration::from_secs(1))
         .measurement_time(Duration::from_secs(3));
-    targets = per_scene, cars_per_world
+    targets = per_scene, cars_per_world, engine_cars_per_world
 }
 criterion_main!(benches);

@@ -431,6 +431,82 @@ fn runs_are_bit_identical() {
     assert_eq!(a.lift_off, b.lift_off);
 }
 
+/// Cars in one world, each on its own road (`engine::run_many`), move exactly as they do
+/// alone: every column of every run equal bit for bit to the single-car run (only the step
+/// cost differs), 3 s at 1 ms. The mix covers the log at three speeds (with lift-off and a
+/// thrown car), a bump, a washboard (heightfields), a step, the torque drive climbing a 10 cm
+/// log, and a kicked free vibration, so roads of heightfields, cuboids and cylinders share
+/// the world.
+#[test]
+fn cars_in_one_world_move_as_they_do_alone() {
+    let obstacles = [
+        "[run]\nspeed_kmh = 20.0\n[[obstacle]]\nkind = \"log\"\nat_m = 2.0\ndiameter_m = 0.4",
+        "[run]\nspeed_kmh = 5.0\n[[obstacle]]\nkind = \"log\"\nat_m = 1.0\ndiameter_m = 0.4",
+        "[run]\nspeed_kmh = 12.5\n[[obstacle]]\nkind = \"log\"\nat_m = 1.5\ndiameter_m = 0.2",
+        "[run]\nspeed_kmh = 15.0\n[[obstacle]]\nkind = \"bump\"\nat_m = 1.0\nheight_m = 0.05\nlength_m = 1.0",
+        "[run]\nspeed_kmh = 20.0\n[[obstacle]]\nkind = \"washboard\"\nat_m = 1.0\namplitude_m = 0.02\nwavelength_m = 0.5\ncount = 10",
+        "[run]\nspeed_kmh = 10.0\n[[obstacle]]\nkind = \"step\"\nat_m = 1.0\nheight_m = 0.05",
+        "[run]\nspeed_kmh = 5.0\n[[obstacle]]\nkind = \"log\"\nat_m = 0.3\ndiameter_m = 0.1\n[engine]\ndrive = \"torque\"",
+        "[run]\nspeed_kmh = 0.0\n[initial]\nheave_m = 0.02\npitch_rad = 0.02",
+    ];
+    let scenes: Vec<Scene> = obstacles
+        .iter()
+        .map(|rest| {
+            let rest = rest.replacen("[run]", "[run]\nduration_s = 3.0\ntimestep_s = 0.001", 1);
+            scene(DAMPED, "", &rest)
+        })
+        .collect();
+    let together = engine::run_many(&scenes).unwrap();
+    assert_eq!(together.len(), scenes.len());
+    // The mix is what it says: the 40 cm log at 20 km/h throws car 0, car 6 climbs its log.
+    assert!(together[0].lift_off.iter().any(|l| l.max_gap_m > 0.2));
+    assert_eq!(together[6].climbed, Some(true));
+    for (i, (scene, mut shared)) in scenes.iter().zip(together).enumerate() {
+        let mut alone = engine::run(scene).unwrap();
+        alone.step_cost_us = 0.0;
+        shared.step_cost_us = 0.0;
+        let bits = |r: &engine::EngineRun| -> Vec<u64> {
+            r.heave_m
+                .iter()
+                .chain(&r.pitch_rad)
+                .chain(&r.forward_speed_m_s)
+                .chain(&r.wheels[0].force_n)
+                .chain(&r.wheels[1].normal_force_n)
+                .map(|v| v.to_bits())
+                .collect()
+        };
+        let (a, b) = (bits(&alone), bits(&shared));
+        if let Some(k) = (0..a.len()).find(|&k| a[k] != b[k]) {
+            let n = alone.heave_m.len();
+            panic!(
+                "car {i}: column {} differs first at sample {} (alone {:e}, beside others {:e})",
+                k / n,
+                k % n,
+                f64::from_bits(a[k]),
+                f64::from_bits(b[k])
+            );
+        }
+        assert_eq!(alone, shared, "car {i}: runs differ");
+    }
+}
+
+/// Scenes that disagree on a world setting cannot share a world: the error names the key.
+#[test]
+fn one_world_needs_one_timestep() {
+    let a = log_scene(20.0, 1.0, "");
+    let mut b = a.clone();
+    b.run.timestep_s = 0.0005;
+    match engine::run_many(&[a, b]) {
+        Err((0, engine::EngineError::SharedWorld { what })) => {
+            assert!(what.contains("run.timestep_s"), "{what}")
+        }
+        other => panic!(
+            "expected a shared-world error, got {:?}",
+            other.map(|r| r.len())
+        ),
+    }
+}
+
 /// An absurd initial heave rate (10⁶ m/s) flies the car off: the run stops with an error
 /// naming the time and the body.
 #[test]

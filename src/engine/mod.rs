@@ -29,14 +29,15 @@
 //!
 //! [`Simulation`] steps one sample at a time ([`Simulation::step`]); [`run`] collects a whole
 //! run into an [`EngineRun`]; [`run_observed`] also hands every sample to an observer (the
-//! MCAP recorder). The stepping loop does no I/O.
+//! MCAP recorder). The stepping loop does no I/O. [`run_many`] runs many scenes as cars in
+//! one world, each on its own road: the same results, at less cost per car (sweeps use it).
 
 pub mod ground;
 pub mod metrics;
 mod sim;
 
 pub use metrics::{nrmse, peak_abs, settle_time_s};
-pub use sim::{motor_damping, Simulation};
+pub use sim::{motor_damping, share_a_world, Simulation, MAX_CARS_PER_WORLD};
 
 use crate::output::Table;
 use crate::scene::Scene;
@@ -57,6 +58,12 @@ pub enum EngineError {
         /// `chassis`, `front wheel` or `rear wheel`.
         body: &'static str,
         /// What happened, in words.
+        what: String,
+    },
+    /// The scenes given to [`Simulation::new_many`] cannot share one world.
+    #[error("the scenes cannot share one world: {what}")]
+    SharedWorld {
+        /// Why, in words (the key that differs and its values).
         what: String,
     },
     /// [`Simulation::step`] was called after the last step of the scene's duration.
@@ -297,6 +304,49 @@ pub fn run_observed_keeping(
         climbed,
         crate::linear::response::rear_input_onset_s(scene),
     ))
+}
+
+/// Runs the scenes as cars in one world ([`Simulation::new_many`]), every column kept. Each
+/// run is the one [`run`] gives for its scene alone, bit for bit, except `step_cost_us`: the
+/// world's step time divided by the cars. The scenes must share the world's settings
+/// ([`share_a_world`]). When a car diverges, the error names it by index and no run is
+/// returned.
+pub fn run_many(scenes: &[Scene]) -> Result<Vec<EngineRun>, (usize, EngineError)> {
+    let mut sim = Simulation::new_many(scenes).map_err(|e| (0, e))?;
+    let steps = sim.steps();
+    let mut collectors: Vec<Collector> = scenes
+        .iter()
+        .enumerate()
+        .map(|(i, scene)| {
+            let mut c = Collector::new(steps, sim.car_road(i).clone(), scene, Columns::All);
+            c.push(sim.car_sample(i));
+            c
+        })
+        .collect();
+    let mut stepping = std::time::Duration::ZERO;
+    for _ in 0..steps {
+        let t0 = std::time::Instant::now();
+        let result = sim.step_all();
+        stepping += t0.elapsed();
+        result?;
+        for (i, c) in collectors.iter_mut().enumerate() {
+            c.push(sim.car_sample(i));
+        }
+    }
+    let per_car_us = stepping.as_secs_f64() * 1e6 / (steps.max(1) * scenes.len()) as f64;
+    Ok(collectors
+        .into_iter()
+        .zip(scenes)
+        .enumerate()
+        .map(|(i, (c, scene))| {
+            c.finish(
+                steps,
+                per_car_us,
+                sim.car_climbed(i),
+                crate::linear::response::rear_input_onset_s(scene),
+            )
+        })
+        .collect())
 }
 
 /// Smallest gap between a wheel and the road for an interval without contact impulse to

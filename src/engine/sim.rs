@@ -49,25 +49,64 @@ struct Wheel {
     last_raw_spin: f64,
 }
 
-/// The half car in a Rapier world, stepped one sample at a time.
-pub struct Simulation {
-    world: PhysicsWorld,
+/// One car of a world: its bodies, joints, road and last sample.
+struct Car {
     chassis: RigidBodyHandle,
     wheels: [Wheel; 2],
     drive: Drive,
     speed_m_s: f64,
     cg_height_m: f64,
     chassis_x0_m: f64,
-    dt_s: f64,
     substep_s: f64,
     max_drive_torque_nm: f64,
     drive_gain: f64,
-    steps: usize,
-    done: usize,
     road: Road,
     /// End of the last obstacle along the track, m (for `climbed`).
     road_end_s_m: f64,
+    /// The torque drive's torque in the step being taken, N·m (0 for the rig).
+    drive_torque_nm: f64,
     sample: Sample,
+}
+
+/// The half car in a Rapier world, stepped one sample at a time; or several cars in one
+/// world, each on its own road ([`Simulation::new_many`]).
+pub struct Simulation {
+    world: PhysicsWorld,
+    cars: Vec<Car>,
+    dt_s: f64,
+    steps: usize,
+    done: usize,
+}
+
+/// Most cars in one world: each car's colliders are in a collision group of their own, and
+/// Rapier has 32.
+pub const MAX_CARS_PER_WORLD: usize = 32;
+
+/// The settings one world shares: a many-car world needs every scene to agree on them.
+fn world_settings(scene: &Scene) -> [(&'static str, f64); 6] {
+    let e = &scene.engine;
+    [
+        ("run.timestep_s", scene.run.timestep_s),
+        ("run.duration_s", scene.run.duration_s),
+        ("engine.solver_iterations", e.solver_iterations as f64),
+        (
+            "engine.stabilization_iterations",
+            e.stabilization_iterations as f64,
+        ),
+        (
+            "engine.contact_natural_frequency_hz",
+            e.contact_natural_frequency_hz,
+        ),
+        ("engine.contact_damping_ratio", e.contact_damping_ratio),
+    ]
+}
+
+/// Whether two scenes can share one world ([`Simulation::new_many`]).
+pub fn share_a_world(a: &Scene, b: &Scene) -> bool {
+    world_settings(a)
+        .iter()
+        .zip(world_settings(b).iter())
+        .all(|(x, y)| x.1.to_bits() == y.1.to_bits())
 }
 
 fn pose_xy(x: f64, y: f64, pitch: f64) -> Pose {
@@ -95,9 +134,44 @@ fn wrap_pi(a: f64) -> f64 {
 impl Simulation {
     /// Builds the world of a scene at its initial state.
     pub fn new(scene: &Scene) -> Result<Simulation, EngineError> {
-        let v = &scene.vehicle;
+        Self::new_many(std::slice::from_ref(scene))
+    }
+
+    /// Builds one world with a car and its road for each scene (at most
+    /// [`MAX_CARS_PER_WORLD`]). Every car is where it would be alone, and car `i`'s wheels
+    /// and road are in collision group `i` only, so a car touches nothing but its own road:
+    /// each car moves as it would alone, bit for bit (`tests/engine.rs`), and one world step
+    /// costs less than a step of each car's own world (`cargo bench --bench scaling`). (Lanes
+    /// side by side across the track would not do: a heightfield's contacts round
+    /// differently away from z = 0, by an f32 ulp.) The scenes must agree on the world's
+    /// settings ([`share_a_world`]); the error names the first key that differs.
+    pub fn new_many(scenes: &[Scene]) -> Result<Simulation, EngineError> {
+        let first = scenes.first().ok_or(EngineError::SharedWorld {
+            what: "no scene was given".into(),
+        })?;
+        if scenes.len() > MAX_CARS_PER_WORLD {
+            return Err(EngineError::SharedWorld {
+                what: format!(
+                    "{} scenes, and one world holds at most {MAX_CARS_PER_WORLD} cars",
+                    scenes.len()
+                ),
+            });
+        }
+        for (i, scene) in scenes.iter().enumerate().skip(1) {
+            let ours = world_settings(first);
+            let theirs = world_settings(scene);
+            if let Some(k) = (0..ours.len()).find(|&k| ours[k].1.to_bits() != theirs[k].1.to_bits())
+            {
+                return Err(EngineError::SharedWorld {
+                    what: format!(
+                        "scene {i} has {} = {}, scene 0 has {}: one world has one value",
+                        ours[k].0, theirs[k].1, ours[k].1
+                    ),
+                });
+            }
+        }
+        let scene = first;
         let e = &scene.engine;
-        let speed = scene.run.speed_m_s();
         let mut world = PhysicsWorld::new();
         world.gravity = Vector::new(0.0, -(GRAVITY_M_S2 as f32), 0.0);
         let ip = &mut world.integration_parameters;
@@ -117,6 +191,112 @@ impl Simulation {
             e.contact_damping_ratio as f32,
         );
 
+        let mut cars = Vec::with_capacity(scenes.len());
+        for (i, scene) in scenes.iter().enumerate() {
+            let group = Group::from(1u32 << i);
+            let groups = InteractionGroups::new(group, group, InteractionTestMode::And);
+            cars.push(Car::build(&mut world, scene, groups)?);
+        }
+        Ok(Simulation {
+            world,
+            cars,
+            dt_s: scene.run.timestep_s,
+            steps: scene.run.steps(),
+            done: 0,
+        })
+    }
+
+    /// Steps of the scene's duration.
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+
+    /// Number of cars in the world.
+    pub fn cars(&self) -> usize {
+        self.cars.len()
+    }
+
+    /// The current sample of the first car (t = 0 before the first step).
+    pub fn sample(&self) -> &Sample {
+        &self.cars[0].sample
+    }
+
+    /// The current sample of car `car` (t = 0 before the first step). Panics if there is no
+    /// such car.
+    pub fn car_sample(&self, car: usize) -> &Sample {
+        &self.cars[car].sample
+    }
+
+    /// The road the first car's world was built from.
+    pub fn road(&self) -> &Road {
+        &self.cars[0].road
+    }
+
+    /// The road of car `car`. Panics if there is no such car.
+    pub fn car_road(&self, car: usize) -> &Road {
+        &self.cars[car].road
+    }
+
+    /// The Rapier world, read-only (for recorders that draw the colliders).
+    pub fn world(&self) -> &PhysicsWorld {
+        &self.world
+    }
+
+    /// For `drive = "torque"`: whether both of the first car's wheel centres are past the end
+    /// of the last obstacle; `None` for the rig drive.
+    pub fn climbed(&self) -> Option<bool> {
+        self.cars[0].climbed()
+    }
+
+    /// [`Simulation::climbed`] for car `car`. Panics if there is no such car.
+    pub fn car_climbed(&self, car: usize) -> Option<bool> {
+        self.cars[car].climbed()
+    }
+
+    /// Advances one timestep and returns the first car's new sample. Errors when a body
+    /// diverges or the run's steps are done.
+    pub fn step(&mut self) -> Result<&Sample, EngineError> {
+        self.step_all().map_err(|(_, e)| e)?;
+        Ok(&self.cars[0].sample)
+    }
+
+    /// Advances every car one timestep. Errors with the car's index when one of its bodies
+    /// diverges (the others are stepped and probed all the same), or when the run's steps are
+    /// done.
+    pub fn step_all(&mut self) -> Result<(), (usize, EngineError)> {
+        if self.done >= self.steps {
+            return Err((0, EngineError::Finished { steps: self.steps }));
+        }
+        for car in self.cars.iter_mut() {
+            car.drive_torque_nm = car.apply_drive(&mut self.world);
+        }
+        self.world.step();
+        self.done += 1;
+        let t = self.done as f64 * self.dt_s;
+        let mut first_error = None;
+        for (i, car) in self.cars.iter_mut().enumerate() {
+            car.sample = car.probe(&self.world, t, self.dt_s);
+            car.sample.drive_torque_nm = car.drive_torque_nm;
+            if first_error.is_none() {
+                if let Err(e) = car.check(&self.world, t) {
+                    first_error = Some((i, e));
+                }
+            }
+        }
+        first_error.map_or(Ok(()), Err)
+    }
+}
+
+impl Car {
+    /// Builds a scene's car and road in `world`, their colliders in `groups`.
+    fn build(
+        world: &mut PhysicsWorld,
+        scene: &Scene,
+        groups: InteractionGroups,
+    ) -> Result<Car, EngineError> {
+        let v = &scene.vehicle;
+        let e = &scene.engine;
+        let speed = scene.run.speed_m_s();
         let substep = scene.run.timestep_s / e.solver_iterations as f64;
 
         // The road, long enough for the run.
@@ -129,7 +309,8 @@ impl Simulation {
             .fold(0.0_f64, f64::max);
         let x_min = -v.wheelbase_m() - v.rear.wheel_radius_m - ROAD_MARGIN_M;
         let x_max = travel.max(road_end_s_m) + v.front.wheel_radius_m + ROAD_MARGIN_M;
-        for c in ground::colliders(&road, x_min, x_max, e.friction as f32) {
+        for mut c in ground::colliders(&road, x_min, x_max, e.friction as f32) {
+            c.set_collision_groups(groups);
             world.insert_collider(c, None);
         }
 
@@ -200,7 +381,10 @@ impl Simulation {
                 }
             };
             let collider = world.colliders.insert_with_parent(
-                shape.density(0.0).friction(e.friction as f32),
+                shape
+                    .density(0.0)
+                    .friction(e.friction as f32)
+                    .collision_groups(groups),
                 body,
                 &mut world.bodies,
             );
@@ -245,97 +429,63 @@ impl Simulation {
             }
         });
 
-        let dt = scene.run.timestep_s;
-        let mut sim = Simulation {
-            world,
+        let mut car = Car {
             chassis,
             wheels,
             drive: e.drive,
             speed_m_s: speed,
             cg_height_m: v.cg_height_m,
             chassis_x0_m: chassis_x0,
-            dt_s: dt,
-            substep_s: dt / e.solver_iterations as f64,
+            substep_s: substep,
             max_drive_torque_nm: e.max_drive_torque_nm,
             drive_gain: e.max_drive_torque_nm / DRIVE_FULL_TORQUE_ERROR_M_S,
-            steps: scene.run.steps(),
-            done: 0,
             road,
             road_end_s_m,
+            drive_torque_nm: 0.0,
             sample: Sample::default(),
         };
-        sim.sample = sim.probe(0.0);
+        car.sample = car.probe(world, 0.0, scene.run.timestep_s);
         // At t = 0 no step has been solved yet: the wheels rest on the road by construction,
         // carrying the static axle load plus their own weight.
         for axle in AxleId::BOTH {
-            let w = &mut sim.sample.wheels[axle as usize];
+            let w = &mut car.sample.wheels[axle as usize];
             w.in_contact = true;
             w.normal_force_n = v.static_load_n(axle) + v.axle(axle).wheel_mass_kg * GRAVITY_M_S2;
             w.force_n = v.static_load_n(axle) + v.axle(axle).stiffness_n_per_m * w.deflection_m;
         }
-        sim.check(0.0)?;
-        Ok(sim)
+        car.check(world, 0.0)?;
+        Ok(car)
     }
+}
 
-    /// Steps of the scene's duration.
-    pub fn steps(&self) -> usize {
-        self.steps
-    }
-
-    /// The current sample (t = 0 before the first step).
-    pub fn sample(&self) -> &Sample {
-        &self.sample
-    }
-
-    /// The road the world was built from.
-    pub fn road(&self) -> &Road {
-        &self.road
-    }
-
-    /// The Rapier world, read-only (for recorders that draw the colliders).
-    pub fn world(&self) -> &PhysicsWorld {
-        &self.world
-    }
-
+impl Car {
     /// For `drive = "torque"`: whether both wheel centres are past the end of the last
     /// obstacle; `None` for the rig drive.
-    pub fn climbed(&self) -> Option<bool> {
+    fn climbed(&self) -> Option<bool> {
         (self.drive == Drive::Torque)
             .then(|| self.sample.wheels.iter().all(|w| w.x_m > self.road_end_s_m))
     }
 
-    /// Advances one timestep and returns the new sample. Errors when a body diverges or the
-    /// run's steps are done.
-    pub fn step(&mut self) -> Result<&Sample, EngineError> {
-        if self.done >= self.steps {
-            return Err(EngineError::Finished { steps: self.steps });
+    /// Sets the torque drive's torque for the coming step from the last sample; returns it,
+    /// N·m (0 for the rig).
+    fn apply_drive(&self, world: &mut PhysicsWorld) -> f64 {
+        if self.drive != Drive::Torque {
+            return 0.0;
         }
-        let torque = if self.drive == Drive::Torque {
-            let error = self.speed_m_s - self.sample.forward_speed_m_s;
-            let tau = (self.drive_gain * error)
-                .clamp(-self.max_drive_torque_nm, self.max_drive_torque_nm);
-            let rear = self.wheels[AxleId::Rear as usize].body;
-            let wheel = &mut self.world.bodies[rear];
-            wheel.reset_torques(false);
-            wheel.add_torque(Vector::new(0.0, 0.0, -tau as f32), false);
-            let chassis = &mut self.world.bodies[self.chassis];
-            chassis.reset_torques(false);
-            chassis.add_torque(Vector::new(0.0, 0.0, tau as f32), false);
-            tau
-        } else {
-            0.0
-        };
-        self.world.step();
-        self.done += 1;
-        let t = self.done as f64 * self.dt_s;
-        self.sample = self.probe(t);
-        self.sample.drive_torque_nm = torque;
-        self.check(t)?;
-        Ok(&self.sample)
+        let error = self.speed_m_s - self.sample.forward_speed_m_s;
+        let tau =
+            (self.drive_gain * error).clamp(-self.max_drive_torque_nm, self.max_drive_torque_nm);
+        let wheel = &mut world.bodies[self.wheels[AxleId::Rear as usize].body];
+        wheel.reset_torques(false);
+        wheel.add_torque(Vector::new(0.0, 0.0, -tau as f32), false);
+        let chassis = &mut world.bodies[self.chassis];
+        chassis.reset_torques(false);
+        chassis.add_torque(Vector::new(0.0, 0.0, tau as f32), false);
+        tau
     }
 
     /// Checks every body for NaN or flying off.
-    fn check(&self, t: f64) -> Result<(), EngineError> {
+    fn check(&self, world: &PhysicsWorld, t: f64) -> Result<(), EngineError> {
         let nominal_x = self.chassis_x0_m + self.speed_m_s * t;
         let bodies = [
             ("chassis", self.chassis),
@@ -343,7 +493,7 @@ impl Simulation {
             ("rear wheel", self.wheels[1].body),
         ];
         for (name, h) in bodies {
-            let b = &self.world.bodies[h];
+            let b = &world.bodies[h];
             let p = b.translation();
             let vel = b.linvel();
             let finite = p.is_finite() && vel.is_finite() && b.angvel().is_finite();
@@ -369,9 +519,10 @@ impl Simulation {
         Ok(())
     }
 
-    /// Reads the sample at time `t` from the world.
-    fn probe(&mut self, t: f64) -> Sample {
-        let cb = &self.world.bodies[self.chassis];
+    /// Reads the car's sample at time `t` from the world (`dt_s`: the step, for forces from
+    /// impulses).
+    fn probe(&mut self, world: &PhysicsWorld, t: f64, dt_s: f64) -> Sample {
+        let cb = &world.bodies[self.chassis];
         let c_pos = cb.translation();
         let c_rot = *cb.rotation();
         let c_vel = cb.linvel();
@@ -379,17 +530,16 @@ impl Simulation {
         let pitch = angle_z(&c_rot);
         let mut wheels = [WheelSample::default(); 2];
         for (i, w) in self.wheels.iter_mut().enumerate() {
-            let wb = &self.world.bodies[w.body];
+            let wb = &world.bodies[w.body];
             let p = wb.translation();
             let rel = c_rot.inverse() * (p - c_pos) - w.anchor;
             let raw = angle_z(wb.rotation());
             w.spin_rad += wrap_pi(raw - w.last_raw_spin);
             w.last_raw_spin = raw;
-            let motor_impulse = self.world.impulse_joints.get(w.joint).map_or(0.0, |j| {
+            let motor_impulse = world.impulse_joints.get(w.joint).map_or(0.0, |j| {
                 j.data.motors[JointAxis::LinY as usize].impulse as f64
             });
-            let impulse: f64 = self
-                .world
+            let impulse: f64 = world
                 .narrow_phase
                 .contact_pairs_with(w.collider)
                 .map(|pair| pair.total_impulse_magnitude() as f64)
@@ -402,7 +552,7 @@ impl Simulation {
                 deflection_m: rel.y as f64,
                 force_n: motor_impulse / self.substep_s,
                 in_contact: impulse > 0.0,
-                normal_force_n: impulse / self.dt_s,
+                normal_force_n: impulse / dt_s,
             };
         }
         Sample {
