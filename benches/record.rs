@@ -11,8 +11,7 @@
 //! scene stretched to that duration, streaming through `Simulation` into a `RecordFile` in
 //! the temp directory (no `EngineRun` kept), and prints the file size: run it under
 //! `/usr/bin/time -v` to see the recorder's own peak RSS on a long run
-//! (`HALFCAR_RECORD_RSS_KMH` sets the speed; at the scene's 20 km/h the engine diverges at
-//! t ≈ 599 s, 3.3 km down the road).
+//! (`HALFCAR_RECORD_RSS_KMH` sets the speed).
 
 use criterion::Criterion;
 use halfcar::engine::Simulation;

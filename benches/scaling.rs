@@ -4,8 +4,9 @@
 //!
 //! - `cars`: 1, 10, 100, 1000 cars in lanes 2 m apart across the track (z), on one shared
 //!   ground and one shared log, built here with rapier directly the way the engine builds a
-//!   car (scenes/baja-log.toml's car: the paper's mass and pitch inertia, two ball wheels on
-//!   joints that lock the chassis' local x, with a force-based spring-damper motor
+//!   car (scenes/baja-log.toml's car: the paper's mass and pitch inertia, two ball wheels
+//!   (roll and yaw locked) on joints that lock the chassis' local x and z, with a force-based
+//!   spring-damper motor
 //!   ([`halfcar::engine::motor_damping`]) on the travel, planar locks, sleeping off, the rig
 //!   as a locked chassis x at 20 km/h, 1 ms step, 4 solver iterations, 300 Hz contacts, no
 //!   CCD). No probes. The one-car world is the same builder with N = 1.
@@ -170,7 +171,6 @@ fn many_car_world(scene: &Scene, cars: usize) -> PhysicsWorld {
                         m,
                         Vector::new(0.5 * spin, 0.5 * spin, spin),
                     ))
-                    .enabled_translations(true, true, false)
                     .enabled_rotations(false, false, true)
                     .linvel(Vector::new(speed, 0.0, 0.0))
                     .angvel(Vector::new(0.0, 0.0, -speed / r))
@@ -185,7 +185,7 @@ fn many_car_world(scene: &Scene, cars: usize) -> PhysicsWorld {
             );
             let k = a.stiffness_n_per_m;
             let damping = motor_damping(k, a.damping_ns_per_m, substep);
-            let joint = GenericJointBuilder::new(JointAxesMask::LIN_X)
+            let joint = GenericJointBuilder::new(JointAxesMask::LIN_X | JointAxesMask::LIN_Z)
                 .local_anchor1(Vector::new(x, r - cg, 0.0))
                 .local_anchor2(Vector::ZERO)
                 .motor_model(JointAxis::LinY, MotorModel::ForceBased)

@@ -45,10 +45,11 @@ fn solver_iterations(c: &mut Criterion) {
 
 /// The settings the README compares with MuJoCo: Rapier's defaults (4 iterations, 1
 /// stabilization pass) against the cheapest that pass every accuracy test
-/// (`tests/engine.rs`, `fast_settings_keep_the_accuracy`: 1 iteration, no stabilization).
+/// (`tests/engine.rs`, `fast_settings_keep_the_accuracy`: 1 iteration, Rapier's one
+/// stabilization pass).
 fn settings(c: &mut Criterion) {
     let mut group = c.benchmark_group("log_step_settings");
-    for (name, iterations, stabilization) in [("default_4_1", 4, 1), ("fast_1_0", 1, 0)] {
+    for (name, iterations, stabilization) in [("default_4_1", 4, 1), ("fast_1_1", 1, 1)] {
         let mut scene = log_scene();
         scene.engine.solver_iterations = iterations;
         scene.engine.stabilization_iterations = stabilization;

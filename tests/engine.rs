@@ -421,6 +421,79 @@ fn torque_drive_says_whether_it_climbed() {
     }
 }
 
+/// Far down the road, f32 positions round coarsely (at 3.3 km an ulp is 0.24 mm, 4 % of a
+/// 1 ms step at 20 km/h); before the floating origin (`engine::REBASE_AT_M`) and the rig's
+/// f64 hold, a 20 km/h run drifted 100 m off the scene speed's path and stopped as diverged
+/// at t = 590 s. Here the car covers 3.6 km (100 km/h for 130 s, the fast settings):
+///
+/// - the run finishes, and the chassis is on the rig's path to within 0.12 mm at every
+///   sample: the rig snaps it to the path every 64 steps, and between snaps each step rounds
+///   its x, kept under 64 m from the moving origin, by at most half an ulp, 1.9 µm
+///   (64 × 1.9 µm = 0.12 mm; 56 µm measured);
+/// - the ride 3.5 km down the road is the ride at the start: heave and pitch averaged over
+///   10–20 s and over 120–130 s agree to 1 µm and 1 µrad (f32 resolves a 0.5 m height to
+///   0.06 µm; measured 0.1 µm and 0.1 µrad). Before, at this distance a position step of
+///   27.8 mm was rounded to 0.24 mm.
+///
+/// (The car does not ride at its static height at 100 km/h: with 1 solver iteration a
+/// rolling wheel's spring settles 13 mm compressed, growing as v², 0.5 mm at 20 km/h, 90
+/// times less at 4 iterations. It is a steady offset, reported in the README.)
+#[test]
+fn far_down_the_road_the_rig_keeps_to_its_path() {
+    let s = scene(
+        DAMPED,
+        "",
+        "[run]\nspeed_kmh = 100.0\nduration_s = 130.0\ntimestep_s = 0.001\n\
+         [engine]\nsolver_iterations = 1",
+    );
+    let v = s.run.speed_m_s();
+    let x0 = -s.vehicle.front.cg_distance_m;
+    let mut sim = engine::Simulation::new(&s).unwrap();
+    let (mut off_path, mut heaves, mut pitches) = (0.0f64, Vec::new(), Vec::new());
+    for _ in 0..sim.steps() {
+        let sample = sim.step().unwrap();
+        off_path = off_path.max((sample.chassis_x_m - (x0 + v * sample.t_s)).abs());
+        heaves.push(sample.heave_m);
+        pitches.push(sample.pitch_rad);
+    }
+    let mean = |xs: &[f64], from_s: usize| {
+        xs[from_s * 1000..(from_s + 10) * 1000].iter().sum::<f64>() / 10_000.0
+    };
+    let heave_change = mean(&heaves, 120) - mean(&heaves, 10);
+    let pitch_change = mean(&pitches, 120) - mean(&pitches, 10);
+    eprintln!(
+        "3.6 km: chassis off the rig's path by {:.2} µm at most; 3.5 km on, mean heave changed {:.3} µm, pitch {:.3} µrad",
+        1e6 * off_path,
+        1e6 * heave_change,
+        1e6 * pitch_change
+    );
+    assert!(off_path < 0.12e-3, "{off_path}");
+    assert!(heave_change.abs() < 1e-6, "{heave_change}");
+    assert!(pitch_change.abs() < 1e-6, "{pitch_change}");
+}
+
+/// A torque-driven car that cannot climb stays in front of the log while the rig's path runs
+/// on: that is not divergence. At 5 km/h the path is 100 m ahead after 72 s; the stuck car
+/// runs 80 s and finishes, `climbed` false. Its rear tyre keeps it pressed to the log (front
+/// wheel centre within 12 cm of the 1.72 m where it touches): that takes friction. With the
+/// wheels' z translation, roll and yaw all locked, Rapier 0.36 gave their contacts no
+/// friction at all, and the car bounced off the log and rolled back at 0.1 m/s, 6 m behind
+/// its start by 80 s (its wheel spinning free at the governed speed).
+#[test]
+fn a_stuck_car_has_not_diverged() {
+    let s = scene(
+        DAMPED,
+        "",
+        "[run]\nspeed_kmh = 5.0\nduration_s = 80.0\ntimestep_s = 0.001\n\
+         [[obstacle]]\nkind = \"log\"\nat_m = 2.0\ndiameter_m = 0.4\n\
+         [engine]\ndrive = \"torque\"\nsolver_iterations = 1",
+    );
+    let run = engine::run(&s).unwrap();
+    assert_eq!(run.climbed, Some(false));
+    let front_x = *run.wheel(AxleId::Front).x_m.last().unwrap();
+    assert!(front_x > 1.6 && front_x < 2.0, "{front_x}");
+}
+
 /// Same scene, same output, bit for bit.
 #[test]
 fn runs_are_bit_identical() {
@@ -527,18 +600,20 @@ fn divergence_names_time_and_body() {
     }
 }
 
-/// The cheapest settings measured that keep the accuracy above: 1 solver iteration and no
-/// stabilization pass (`[engine] solver_iterations = 1`, `stabilization_iterations = 0`),
-/// the configuration whose step cost is compared with MuJoCo's in the README. Measured here:
-/// free vibration 0.16 % / 0.24 % NRMSE, undamped energy within 1.53 % over 10 s (the 1 ms
+/// The cheapest settings measured that keep the accuracy above: 1 solver iteration
+/// (`[engine] solver_iterations = 1`, with Rapier's one stabilization pass), the
+/// configuration whose step cost is compared with MuJoCo's in the README. Measured here:
+/// free vibration 0.087 % / 0.058 % NRMSE, undamped energy within 1.55 % over 10 s (the 1 ms
 /// symplectic step's own wander; the spring's 0.1 % numerical damping share drains ~0.3 %),
-/// ring-down within 0.03 %. The same bounds as the default-settings tests: free vibration
-/// within 1 % NRMSE of exp(A t) x0, ring-down frequencies within 1 % of `modes`, undamped
-/// energy within 2 % over 10 s, and the log still throws the car (both wheels off the ground
-/// for over 0.2 s, CG up over 0.3 m).
+/// ring-down within 0.03 %. Without the stabilization pass friction is solved on the
+/// position-correction velocities too, and the energy wanders 1.97 %, too near the bound to
+/// count as passing. The same bounds as the default-settings tests: free vibration within
+/// 1 % NRMSE of exp(A t) x0, ring-down frequencies within 1 % of `modes`, undamped energy
+/// within 2 % over 10 s, and the log still throws the car (both wheels off the ground for
+/// over 0.2 s, CG up over 0.3 m).
 #[test]
 fn fast_settings_keep_the_accuracy() {
-    const FAST: &str = "[engine]\nsolver_iterations = 1\nstabilization_iterations = 0";
+    const FAST: &str = "[engine]\nsolver_iterations = 1";
     let s = free_scene(DAMPED, "", 3.0, FAST);
     let (heave, pitch, _) = free_nrmse(&s);
     eprintln!("fast: free vibration NRMSE heave {heave:.5}, pitch {pitch:.5}");

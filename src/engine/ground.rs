@@ -1,7 +1,9 @@
 //! The road as Rapier colliders, and the wheel-to-road gap used for lift-off.
 //!
-//! World x equals the road coordinate s (the front tyre's contact point at t = 0 is at
-//! world x = 0; the car moves toward +x). The road is built from three kinds of pieces:
+//! The colliders are built at world x = road coordinate s (the front tyre's contact point at
+//! t = 0 is at x = 0; the car moves toward +x); the engine later moves them back with their
+//! car's floating origin ([`crate::engine::REBASE_AT_M`]). The road is built from three
+//! kinds of pieces:
 //!
 //! - the *level* (flat ground, raised by steps and ramps, lowered inside potholes) as
 //!   cuboids whose tops are the level, so steps and pothole walls are exact vertical faces;

@@ -15,13 +15,16 @@
 //!   radius above the ground. Optional travel limits come from `bump_travel_m` and
 //!   `rebound_travel_m`. The spring's k is the axle's *equivalent* (tyre + spring) stiffness,
 //!   so the rigid wheel on a stiff contact stands in for the tyre.
-//! - **Road**: see [`ground`]. World x is the road coordinate s: the front tyre's contact
-//!   point is at world x = 0 at t = 0 and the car moves toward +x.
+//! - **Road**: see [`ground`]. The road coordinate s is world x plus the car's floating
+//!   origin: the front tyre's contact point is at s = 0 at t = 0 and the car moves toward
+//!   +x; every [`REBASE_AT_M`] of travel the car and its road move back by as much, so f32
+//!   positions stay fine-grained on long runs. Samples are in road coordinates.
 //! - **Driving** ([`crate::scene::Drive`]): `rig` holds the chassis' x to the scene speed,
 //!   leaving heave and pitch free — a kinematic carriage, made by locking the chassis' x
-//!   translation (infinite mass along x) while it moves at the scene speed; `torque` drives the rear wheel with a
-//!   torque toward the scene speed, capped at `max_drive_torque_nm`, its reaction on the
-//!   chassis.
+//!   translation (infinite mass along x) while it moves at the scene speed, snapped to its
+//!   f64 path every 64 steps; `torque` drives the rear wheel with a torque, capped at
+//!   `max_drive_torque_nm`, its reaction on the chassis, that governs the wheel's rim speed
+//!   to the scene speed.
 //! - Sleeping is off on every body; solver iterations and contact softness come from
 //!   `[engine]`, the step from `[run]`.
 //!
@@ -37,7 +40,7 @@ pub mod metrics;
 mod sim;
 
 pub use metrics::{nrmse, peak_abs, settle_time_s};
-pub use sim::{motor_damping, share_a_world, Simulation, MAX_CARS_PER_WORLD};
+pub use sim::{motor_damping, share_a_world, Simulation, MAX_CARS_PER_WORLD, REBASE_AT_M};
 
 use crate::output::Table;
 use crate::scene::Scene;

@@ -6,9 +6,22 @@ use crate::scene::{Drive, Scene, WheelShape};
 use crate::vehicle::{AxleId, GRAVITY_M_S2};
 use rapier3d::prelude::*;
 
-/// Speed error that asks for the full drive torque, m/s (torque drive's proportional gain is
-/// `max_drive_torque_nm` over this).
+/// Wheel-speed error that asks for the full drive torque, m/s (torque drive's proportional
+/// gain is `max_drive_torque_nm` over this).
 const DRIVE_FULL_TORQUE_ERROR_M_S: f64 = 0.5;
+/// The torque drive's gain, N·m per m/s of rim-speed error: the full torque at
+/// [`DRIVE_FULL_TORQUE_ERROR_M_S`], or less where that would make the governor unstable. A
+/// wheel that slips spins on its own inertia I = ½·m·r², and a gain K changes its rim speed by
+/// K·r·dt/I per step per m/s of error: above 1 the governor overshoots, above 2 it swings
+/// (measured: a stuck car's wheel flipped between 2.2 and 6.9 rad/s every step). The gain is
+/// held to half of the deadbeat value, I/(2·r·dt). Rolling on the road, the wheel carries the
+/// car's inertia, a hundred times the wheel's, and the governor settles in tenths of a second.
+fn drive_gain(max_torque_nm: f64, wheel_mass_kg: f64, wheel_radius_m: f64, dt_s: f64) -> f64 {
+    let spin_inertia = 0.5 * wheel_mass_kg * wheel_radius_m * wheel_radius_m;
+    let stable = 0.5 * spin_inertia / (wheel_radius_m * dt_s);
+    (max_torque_nm / DRIVE_FULL_TORQUE_ERROR_M_S).min(stable)
+}
+
 /// Road beyond the car's path, m, at each end.
 const ROAD_MARGIN_M: f64 = 10.0;
 
@@ -65,6 +78,11 @@ struct Car {
     road_end_s_m: f64,
     /// The torque drive's torque in the step being taken, N·m (0 for the rig).
     drive_torque_nm: f64,
+    /// Road coordinate of the world's x = 0 for this car, m: s = world x + this. Grows by
+    /// [`REBASE_AT_M`] each time the car is moved back ([`Car::rebase`]).
+    origin_x_m: f64,
+    /// The car's road colliders (moved with it).
+    road_colliders: Vec<ColliderHandle>,
     sample: Sample,
 }
 
@@ -77,6 +95,16 @@ pub struct Simulation {
     steps: usize,
     done: usize,
 }
+
+/// How far a car may get from the world's origin along x before it and its road are moved
+/// back by as much, m (a floating origin). f32 positions far down the road round coarsely
+/// (at 3.3 km an ulp is 0.24 mm, 4 % of a 1 ms step at 20 km/h): without it a 20 km/h run
+/// drifted 100 m off the scene speed's path by t = 590 s. A power of two, so that moving a
+/// body from [64, 128) m back by 64 m is exact.
+pub const REBASE_AT_M: f64 = 64.0;
+
+/// Steps between the rig's corrections of the chassis' x ([`Car::hold_rig`]).
+const RIG_SNAP_STEPS: usize = 64;
 
 /// Most cars in one world: each car's colliders are in a collision group of their own, and
 /// Rapier has 32.
@@ -267,7 +295,10 @@ impl Simulation {
         if self.done >= self.steps {
             return Err((0, EngineError::Finished { steps: self.steps }));
         }
+        let now_s = self.done as f64 * self.dt_s;
         for car in self.cars.iter_mut() {
+            car.rebase(&mut self.world);
+            car.hold_rig(&mut self.world, now_s, self.done);
             car.drive_torque_nm = car.apply_drive(&mut self.world);
         }
         self.world.step();
@@ -309,9 +340,10 @@ impl Car {
             .fold(0.0_f64, f64::max);
         let x_min = -v.wheelbase_m() - v.rear.wheel_radius_m - ROAD_MARGIN_M;
         let x_max = travel.max(road_end_s_m) + v.front.wheel_radius_m + ROAD_MARGIN_M;
+        let mut road_colliders = Vec::new();
         for mut c in ground::colliders(&road, x_min, x_max, e.friction as f32) {
             c.set_collision_groups(groups);
-            world.insert_collider(c, None);
+            road_colliders.push(world.insert_collider(c, None));
         }
 
         // The chassis, CG at rest height plus the initial displacement; front contact at x = 0.
@@ -367,7 +399,10 @@ impl Car {
                         m as f32,
                         Vector::new(0.5 * spin_inertia, 0.5 * spin_inertia, spin_inertia),
                     ))
-                    .enabled_translations(true, true, false)
+                    // Roll and yaw locked; the track-wise z is left to the joint. A body whose
+                    // z translation *and* roll and yaw are all locked gets no friction at all
+                    // in Rapier 0.36 (measured, `tests/engine.rs`): its contacts' z tangent
+                    // cannot move, and the friction block that holds it is dropped whole.
                     .enabled_rotations(false, false, true)
                     .linvel(Vector::new(speed as f32, 0.0, 0.0))
                     .angvel(Vector::new(0.0, 0.0, -(speed / r) as f32))
@@ -393,13 +428,11 @@ impl Car {
             let k = a.stiffness_n_per_m;
             let preload_target = -v.static_load_n(axle) / k;
             let damping = motor_damping(k, a.damping_ns_per_m, substep);
-            // The joint locks the travel's only other planar axis, the chassis' local x. The
-            // out-of-plane axes (z, roll, yaw) are locked on both bodies already (infinite
-            // mass there), so locking them in the joint too would solve three rows that can
-            // never be violated: 23 % of a step at 4 iterations and 11 % at 1 (10.8 → 8.3 µs
-            // and 5.1 → 4.5 µs, `cargo bench --bench step_cost`; accuracy unchanged to 4
-            // digits).
-            let mut joint = GenericJointBuilder::new(JointAxesMask::LIN_X)
+            // The joint locks the chassis' local x (the travel's other planar axis) and z (the
+            // wheel's track-wise position, free on the body, see above). Roll and yaw are
+            // locked on both bodies already (infinite inertia there), so locking them in the
+            // joint too would solve two rows that can never move.
+            let mut joint = GenericJointBuilder::new(JointAxesMask::LIN_X | JointAxesMask::LIN_Z)
                 .local_anchor1(Vector::new(anchor.0 as f32, anchor.1 as f32, 0.0))
                 .local_anchor2(Vector::ZERO)
                 .motor_model(JointAxis::LinY, MotorModel::ForceBased)
@@ -438,10 +471,17 @@ impl Car {
             chassis_x0_m: chassis_x0,
             substep_s: substep,
             max_drive_torque_nm: e.max_drive_torque_nm,
-            drive_gain: e.max_drive_torque_nm / DRIVE_FULL_TORQUE_ERROR_M_S,
+            drive_gain: drive_gain(
+                e.max_drive_torque_nm,
+                v.rear.wheel_mass_kg,
+                v.rear.wheel_radius_m,
+                scene.run.timestep_s,
+            ),
             road,
             road_end_s_m,
             drive_torque_nm: 0.0,
+            origin_x_m: 0.0,
+            road_colliders,
             sample: Sample::default(),
         };
         car.sample = car.probe(world, 0.0, scene.run.timestep_s);
@@ -466,16 +506,63 @@ impl Car {
             .then(|| self.sample.wheels.iter().all(|w| w.x_m > self.road_end_s_m))
     }
 
+    /// Moves the car, its road and the origin back by [`REBASE_AT_M`] once the chassis is
+    /// that far down the world's x. Bodies move exactly (x in [64, 128) m less 64 m); so do
+    /// the road pieces ahead, and a piece far behind may round by half an ulp of its new
+    /// position (a few µm). Contacts and joints are kept in the bodies' frames, so nothing
+    /// else changes.
+    fn rebase(&mut self, world: &mut PhysicsWorld) {
+        if (world.bodies[self.chassis].translation().x as f64) < REBASE_AT_M {
+            return;
+        }
+        let shift = Vector::new(REBASE_AT_M as f32, 0.0, 0.0);
+        let bodies = [self.chassis, self.wheels[0].body, self.wheels[1].body];
+        for h in bodies {
+            let b = &mut world.bodies[h];
+            let t = b.translation() - shift;
+            b.set_translation(t, false);
+        }
+        for &h in &self.road_colliders {
+            let c = &mut world.colliders[h];
+            let t = c.translation() - shift;
+            c.set_translation(t);
+        }
+        self.origin_x_m += REBASE_AT_M;
+    }
+
+    /// For the rig, every [`RIG_SNAP_STEPS`] steps: puts the chassis at the carriage's x at
+    /// time `t_s`, computed in f64, so that the f32 position's rounding cannot accumulate:
+    /// the car stays on the scene speed's path to within that many roundings of its x
+    /// (under 0.12 mm, the origin kept within 128 m), however long the run. Every step
+    /// would cost 14 % of a step (Rapier reworks a body whose pose the user sets).
+    fn hold_rig(&self, world: &mut PhysicsWorld, t_s: f64, step: usize) {
+        if self.drive != Drive::Rig || step % RIG_SNAP_STEPS != 0 || step == 0 {
+            return;
+        }
+        let x = self.chassis_x0_m + self.speed_m_s * t_s - self.origin_x_m;
+        let b = &mut world.bodies[self.chassis];
+        let mut p = b.translation();
+        p.x = x as f32;
+        b.set_translation(p, false);
+    }
+
     /// Sets the torque drive's torque for the coming step from the last sample; returns it,
     /// N·m (0 for the rig).
     fn apply_drive(&self, world: &mut PhysicsWorld) -> f64 {
         if self.drive != Drive::Torque {
             return 0.0;
         }
-        let error = self.speed_m_s - self.sample.forward_speed_m_s;
+        // The drive governs the driven wheel's rim speed, as an engine governs its shaft
+        // speed: a car that cannot climb spins its wheel at the scene speed instead of
+        // spinning it up without end under the full torque. (Governed on the chassis' speed,
+        // a stuck car's wheel reached 50 000 rad/s in 18 s and the solver gave way.) Rolling
+        // without slip, rim speed and car speed agree.
+        let rear = &self.wheels[AxleId::Rear as usize];
+        let rim_speed_m_s = -(world.bodies[rear.body].angvel().z as f64) * rear.radius_m;
+        let error = self.speed_m_s - rim_speed_m_s;
         let tau =
             (self.drive_gain * error).clamp(-self.max_drive_torque_nm, self.max_drive_torque_nm);
-        let wheel = &mut world.bodies[self.wheels[AxleId::Rear as usize].body];
+        let wheel = &mut world.bodies[rear.body];
         wheel.reset_torques(false);
         wheel.add_torque(Vector::new(0.0, 0.0, -tau as f32), false);
         let chassis = &mut world.bodies[self.chassis];
@@ -485,8 +572,21 @@ impl Car {
     }
 
     /// Checks every body for NaN or flying off.
+    ///
+    /// Where the car should be: for the rig, at the carriage's x and the CG's height; for the
+    /// torque drive, which may stop or roll back, the chassis no further than the distance
+    /// limit behind its start or ahead of the scene speed's path, and every body at the CG's
+    /// height about the chassis' own x.
     fn check(&self, world: &PhysicsWorld, t: f64) -> Result<(), EngineError> {
         let nominal_x = self.chassis_x0_m + self.speed_m_s * t;
+        let chassis_x = world.bodies[self.chassis].translation().x as f64 + self.origin_x_m;
+        let reference_x = match self.drive {
+            Drive::Rig => nominal_x,
+            Drive::Torque => chassis_x.clamp(
+                self.chassis_x0_m - DIVERGENCE_DISTANCE_M,
+                nominal_x + DIVERGENCE_DISTANCE_M,
+            ),
+        };
         let bodies = [
             ("chassis", self.chassis),
             ("front wheel", self.wheels[0].body),
@@ -504,8 +604,8 @@ impl Car {
                     what: "state is not finite (NaN or infinite)".into(),
                 });
             }
-            let d =
-                ((p.x as f64 - nominal_x).powi(2) + (p.y as f64 - self.cg_height_m).powi(2)).sqrt();
+            let x = p.x as f64 + self.origin_x_m;
+            let d = ((x - reference_x).powi(2) + (p.y as f64 - self.cg_height_m).powi(2)).sqrt();
             if d > DIVERGENCE_DISTANCE_M {
                 return Err(EngineError::Diverged {
                     t_s: t,
@@ -545,7 +645,7 @@ impl Car {
                 .map(|pair| pair.total_impulse_magnitude() as f64)
                 .sum();
             wheels[i] = WheelSample {
-                x_m: p.x as f64,
+                x_m: p.x as f64 + self.origin_x_m,
                 y_m: p.y as f64,
                 spin_rad: w.spin_rad,
                 rise_m: p.y as f64 - w.radius_m,
@@ -561,7 +661,7 @@ impl Car {
             pitch_rad: pitch,
             heave_velocity_m_s: c_vel.y as f64,
             pitch_velocity_rad_s: c_ang.z as f64,
-            chassis_x_m: c_pos.x as f64,
+            chassis_x_m: c_pos.x as f64 + self.origin_x_m,
             chassis_y_m: c_pos.y as f64,
             chassis_pitch_rad: pitch,
             wheels,

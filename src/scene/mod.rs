@@ -159,8 +159,8 @@ pub enum Drive {
     /// A kinematic carriage moves at the scene speed and holds the chassis' x (the paper's
     /// constant-speed assumption). Default.
     Rig,
-    /// The rear wheel is driven by a capped torque toward the scene speed; the car may fail
-    /// to climb.
+    /// The rear wheel is driven by a capped torque that governs its rim speed to the scene
+    /// speed; the car may fail to climb.
     Torque,
 }
 

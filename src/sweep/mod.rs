@@ -653,8 +653,9 @@ impl Sweep {
     }
 }
 
-/// Most points run as cars of one world. 8 to 16 cars per world pay the most (1.6–1.7 times
-/// less per car, `cargo bench --bench scaling -- engine_cars`; 32 pays less).
+/// Most points run as cars of one world. 16 cars per world cost 1.7 times less per car than
+/// a world each (8: 1.6; 32: 1.7 again, `cargo bench --bench scaling -- engine_cars`), and
+/// fewer cars a world share out better among the threads.
 pub const CARS_PER_WORLD: usize = 16;
 
 /// Worlds a sweep is cut into at least, so that the threads can share them out evenly.
