@@ -24,6 +24,14 @@ fn sweep() -> Sweep {
     Sweep::new(&text, path, axes).expect("every point is valid")
 }
 
+/// A rayon pool of `threads` threads.
+fn pool(threads: usize) -> rayon::ThreadPool {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .expect("the pool starts")
+}
+
 fn throughput(c: &mut Criterion) {
     let sweep = sweep();
     let options = CompareOptions::default();
@@ -31,10 +39,7 @@ fn throughput(c: &mut Criterion) {
     group.sample_size(10);
     group.throughput(Throughput::Elements(sweep.len() as u64));
     for threads in [1usize, 2] {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .expect("the pool starts");
+        let pool = pool(threads);
         group.bench_with_input(BenchmarkId::new("threads", threads), &threads, |b, _| {
             b.iter(|| {
                 let results = pool.install(|| sweep.run(0..sweep.len(), &options, &|| {}));
@@ -48,8 +53,8 @@ fn throughput(c: &mut Criterion) {
 
 /// The machine's own ceiling, measured in the same run: units of pure register arithmetic
 /// (no memory traffic) on rayon pools of 1 and 2 threads. Two vCPUs of this machine's kind
-/// give a register loop 83–88 % of twice one vCPU's speed (as do two separate processes), so
-/// this, not 100 %, is what the sweep's parallel efficiency is set against.
+/// give a register loop 81–88 % of twice one vCPU's speed (two separate processes: 83–88 %),
+/// so this, not 100 %, is what the sweep's parallel efficiency is set against.
 fn alu_ceiling(c: &mut Criterion) {
     const UNITS: u64 = 64;
     fn unit() -> f64 {
@@ -63,10 +68,7 @@ fn alu_ceiling(c: &mut Criterion) {
     group.sample_size(10);
     group.throughput(Throughput::Elements(UNITS));
     for threads in [1usize, 2] {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .expect("the pool starts");
+        let pool = pool(threads);
         group.bench_with_input(BenchmarkId::new("threads", threads), &threads, |b, _| {
             b.iter(|| pool.install(|| (0..UNITS).into_par_iter().map(|_| unit()).sum::<f64>()))
         });

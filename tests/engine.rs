@@ -477,8 +477,9 @@ fn far_down_the_road_the_rig_keeps_to_its_path() {
 /// runs 80 s and finishes, `climbed` false. Its rear tyre keeps it pressed to the log (front
 /// wheel centre within 12 cm of the 1.72 m where it touches): that takes friction. With the
 /// wheels' z translation, roll and yaw all locked, Rapier 0.36 gave their contacts no
-/// friction at all, and the car bounced off the log and rolled back at 0.1 m/s, 6 m behind
-/// its start by 80 s (its wheel spinning free at the governed speed).
+/// friction at all, and the car bounced off the log and rolled back at 0.09–0.16 m/s, its
+/// front wheel 2.8 m behind its start by 30 s (its rear wheel spinning free at the governed
+/// speed).
 #[test]
 fn a_stuck_car_has_not_diverged() {
     let s = scene(
