@@ -509,8 +509,9 @@ fn runs_are_bit_identical() {
 /// alone: every column of every run equal bit for bit to the single-car run (only the step
 /// cost differs), 3 s at 1 ms. The mix covers the log at three speeds (with lift-off and a
 /// thrown car), a bump, a washboard (heightfields), a step, the torque drive climbing a 10 cm
-/// log, and a kicked free vibration, so roads of heightfields, cuboids and cylinders share
-/// the world.
+/// log, a kicked free vibration, and a car at 120 km/h that meets a bump after its floating
+/// origin has moved (100 m in 3 s: one move of car and road), so roads of heightfields,
+/// cuboids and cylinders share the world and one of them moves under the others.
 #[test]
 fn cars_in_one_world_move_as_they_do_alone() {
     let obstacles = [
@@ -522,6 +523,7 @@ fn cars_in_one_world_move_as_they_do_alone() {
         "[run]\nspeed_kmh = 10.0\n[[obstacle]]\nkind = \"step\"\nat_m = 1.0\nheight_m = 0.05",
         "[run]\nspeed_kmh = 5.0\n[[obstacle]]\nkind = \"log\"\nat_m = 0.3\ndiameter_m = 0.1\n[engine]\ndrive = \"torque\"",
         "[run]\nspeed_kmh = 0.0\n[initial]\nheave_m = 0.02\npitch_rad = 0.02",
+        "[run]\nspeed_kmh = 120.0\n[[obstacle]]\nkind = \"bump\"\nat_m = 70.0\nheight_m = 0.05\nlength_m = 1.0",
     ];
     let scenes: Vec<Scene> = obstacles
         .iter()
@@ -535,6 +537,8 @@ fn cars_in_one_world_move_as_they_do_alone() {
     // The mix is what it says: the 40 cm log at 20 km/h throws car 0, car 6 climbs its log.
     assert!(together[0].lift_off.iter().any(|l| l.max_gap_m > 0.2));
     assert_eq!(together[6].climbed, Some(true));
+    // Car 8 met its bump 70 m down the road, after its origin moved.
+    assert!(together[8].peak_heave_m().abs() > 0.01);
     for (i, (scene, mut shared)) in scenes.iter().zip(together).enumerate() {
         let mut alone = engine::run(scene).unwrap();
         alone.step_cost_us = 0.0;
