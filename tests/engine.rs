@@ -436,7 +436,7 @@ fn torque_drive_says_whether_it_climbed() {
 ///   27.8 mm was rounded to 0.24 mm.
 ///
 /// (The car does not ride at its static height at 100 km/h: with 1 solver iteration a
-/// rolling wheel's spring settles 13 mm compressed, growing as v², 0.5 mm at 20 km/h, 90
+/// rolling wheel's spring settles 13 mm compressed, growing as v², 0.35 mm at 20 km/h, 90
 /// times less at 4 iterations. It is a steady offset, reported in the README.)
 #[test]
 fn far_down_the_road_the_rig_keeps_to_its_path() {
