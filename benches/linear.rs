@@ -33,7 +33,7 @@ fn paper() -> Scene {
 fn bench(c: &mut Criterion) {
     let scene = paper();
     assert_eq!(scene.run.steps(), 4000);
-    let inputs = road_inputs(&scene);
+    let inputs = road_inputs(&scene).expect("the paper scene has a road");
     let mut g = c.benchmark_group("linear_paper_pulse_4000_steps");
     g.bench_function("simulate", |b| {
         b.iter(|| {

@@ -45,6 +45,7 @@ pub mod record;
 pub mod report;
 pub mod road;
 pub mod scene;
+pub mod series;
 pub mod sweep;
 pub mod vehicle;
 

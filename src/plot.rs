@@ -1,12 +1,15 @@
-//! Figures (PNG or SVG, by the file's extension), drawn with plotters. An observer of
-//! finished time series: nothing here runs a model.
+//! The drawing toolkit: a [`Figure`] rendered to PNG or SVG (by the file's extension) with
+//! plotters, written atomically, and the project's legend style. The figures themselves live
+//! beside what they draw (`compare`, `sweep`, `report`); nothing here imports them.
 //!
 //! Text uses DejaVu Sans, embedded in the binary (`assets/fonts`, Bitstream Vera / DejaVu
 //! licence), so figures look the same on any machine without system fonts.
 
-use crate::compare::Comparison;
+use crate::output::{write_atomic, WriteError};
+use image::ImageEncoder;
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::Once;
 
@@ -19,14 +22,15 @@ pub enum PlotError {
         /// The requested path.
         path: PathBuf,
     },
-    /// Drawing or writing failed.
-    #[error("cannot draw {path}: {message}")]
+    /// Drawing or encoding failed.
+    #[error("cannot draw the figure: {message}")]
     Draw {
-        /// The requested path.
-        path: PathBuf,
         /// What the backend said.
         message: String,
     },
+    /// The file could not be written.
+    #[error(transparent)]
+    Write(#[from] WriteError),
 }
 
 /// Image formats.
@@ -71,43 +75,47 @@ pub trait Figure {
     fn draw<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<(), String>;
 }
 
-/// Draws `figure` to `path` (PNG or SVG by extension) and writes the file atomically: a
-/// temporary file beside the target (same extension), renamed when complete.
+/// Draws `figure` to `path` (PNG or SVG by extension), written atomically.
 pub fn render(path: &Path, size: (u32, u32), figure: &impl Figure) -> Result<(), PlotError> {
-    register_fonts();
-    let format = format_of(path)?;
-    let stem = path
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let ext = if format == Format::Png { "png" } else { "svg" };
-    let tmp_name = format!(".{stem}.tmp-{}.{ext}", std::process::id());
-    let tmp = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.join(tmp_name),
-        _ => PathBuf::from(tmp_name),
+    let bytes = match format_of(path)? {
+        Format::Png => png_bytes(size, figure)?,
+        Format::Svg => svg_text(size, figure)?.into_bytes(),
     };
-    let result = (|| {
-        match format {
-            Format::Png => {
-                let root = BitMapBackend::new(&tmp, size).into_drawing_area();
-                figure.draw(&root)?;
-                root.present().map_err(|e| e.to_string())?;
-            }
-            Format::Svg => {
-                let root = SVGBackend::new(&tmp, size).into_drawing_area();
-                figure.draw(&root)?;
-                root.present().map_err(|e| e.to_string())?;
-            }
-        }
-        std::fs::rename(&tmp, path).map_err(|e| e.to_string())
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
+    Ok(write_atomic(path, |w| {
+        w.write_all(&bytes).map_err(|e| w.error(e))
+    })?)
+}
+
+fn draw_error(message: String) -> PlotError {
+    PlotError::Draw { message }
+}
+
+/// Draws `figure` as a PNG image of `size` pixels, in memory.
+pub fn png_bytes(size: (u32, u32), figure: &impl Figure) -> Result<Vec<u8>, PlotError> {
+    register_fonts();
+    let mut rgb = vec![0u8; size.0 as usize * size.1 as usize * 3];
+    {
+        let root = BitMapBackend::with_buffer(&mut rgb, size).into_drawing_area();
+        figure.draw(&root).map_err(draw_error)?;
+        root.present().map_err(|e| draw_error(e.to_string()))?;
     }
-    result.map_err(|message| PlotError::Draw {
-        path: path.to_path_buf(),
-        message,
-    })
+    let mut png = Vec::new();
+    image::codecs::png::PngEncoder::new(&mut png)
+        .write_image(&rgb, size.0, size.1, image::ColorType::Rgb8)
+        .map_err(|e| draw_error(e.to_string()))?;
+    Ok(png)
+}
+
+/// Draws `figure` as SVG text of `size` pixels.
+pub fn svg_text(size: (u32, u32), figure: &impl Figure) -> Result<String, PlotError> {
+    register_fonts();
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+        figure.draw(&root).map_err(draw_error)?;
+        root.present().map_err(|e| draw_error(e.to_string()))?;
+    }
+    Ok(svg)
 }
 
 /// Draws a chart's series legend in the project's style (white box, grey border) at
@@ -130,136 +138,4 @@ pub fn draw_legend<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTransl
 /// Stringifies a plotters drawing error.
 pub fn de<E: std::fmt::Display>(e: E) -> String {
     e.to_string()
-}
-
-/// The comparison figure: heave and pitch over time, engine beside the two linear
-/// predictions, with obstacle contacts (grey) and lift-off intervals (red) shaded.
-pub struct CompareFigure<'a> {
-    /// The comparison to draw.
-    pub comparison: &'a Comparison,
-    /// The scene's name, for the title.
-    pub title: &'a str,
-}
-
-impl Figure for CompareFigure<'_> {
-    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
-        let c = self.comparison;
-        root.fill(&WHITE).map_err(de)?;
-        let root = root
-            .titled(self.title, ("sans-serif", 26).into_font())
-            .map_err(de)?;
-        let panels = root.split_evenly((2, 1));
-        let t = &c.engine.t_s;
-        let t_end = *t.last().unwrap_or(&1.0);
-        let contacts = c.obstacle_contacts();
-        let series: [(&str, &str, f64, [&[f64]; 3]); 2] = [
-            (
-                "heave (m)",
-                "heave, m (up)",
-                1.0,
-                [
-                    &c.engine.heave_m,
-                    &c.linear.heave_m,
-                    &c.linear_measured.heave_m,
-                ],
-            ),
-            (
-                "pitch (deg)",
-                "pitch, deg (nose up)",
-                180.0 / std::f64::consts::PI,
-                [
-                    &c.engine.pitch_rad,
-                    &c.linear.pitch_rad,
-                    &c.linear_measured.pitch_rad,
-                ],
-            ),
-        ];
-        for (panel, (_, ylabel, scale, data)) in panels.iter().zip(series.iter()) {
-            let (lo, hi) = data
-                .iter()
-                .flat_map(|d| d.iter())
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-                    (lo.min(v * scale), hi.max(v * scale))
-                });
-            let pad = ((hi - lo) * 0.08).max(1e-6);
-            let (lo, hi) = (lo - pad, hi + pad);
-            let mut chart = ChartBuilder::on(panel)
-                .margin(12)
-                .x_label_area_size(40)
-                .y_label_area_size(70)
-                .build_cartesian_2d(0.0..t_end, lo..hi)
-                .map_err(de)?;
-            chart
-                .configure_mesh()
-                .x_desc("time, s")
-                .y_desc(*ylabel)
-                .label_style(("sans-serif", 15))
-                .axis_desc_style(("sans-serif", 17))
-                .light_line_style(WHITE.mix(0.0))
-                .draw()
-                .map_err(de)?;
-            for (axle, intervals) in contacts.iter().enumerate() {
-                let shade = if axle == 0 {
-                    BLACK.mix(0.07)
-                } else {
-                    BLUE.mix(0.07)
-                };
-                for &(a, b) in intervals {
-                    chart
-                        .draw_series(std::iter::once(Rectangle::new(
-                            [(a, lo), (b, hi)],
-                            shade.filled(),
-                        )))
-                        .map_err(de)?;
-                }
-            }
-            for l in &c.metrics.lift_off {
-                chart
-                    .draw_series(std::iter::once(Rectangle::new(
-                        [(l.start_s, lo), (l.end_s, hi)],
-                        RED.mix(0.15).filled(),
-                    )))
-                    .map_err(de)?;
-            }
-            let styles: [(RGBColor, u32, &str); 3] = [
-                (RGBColor(20, 60, 160), 3, "engine (Rapier)"),
-                (RGBColor(220, 90, 20), 2, "linear, road envelope"),
-                (RGBColor(30, 150, 60), 2, "linear, measured wheel paths"),
-            ];
-            for (d, (color, width, label)) in data.iter().zip(styles) {
-                chart
-                    .draw_series(LineSeries::new(
-                        t.iter().zip(d.iter()).map(|(&x, &y)| (x, y * scale)),
-                        color.stroke_width(width),
-                    ))
-                    .map_err(de)?
-                    .label(label)
-                    .legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(3))
-                    });
-            }
-            chart
-                .draw_series(std::iter::once(Rectangle::new(
-                    [(0.0, lo), (0.0, lo)],
-                    BLACK.mix(0.07).filled(),
-                )))
-                .map_err(de)?
-                .label("wheel on an obstacle (grey: front, blue: rear)")
-                .legend(|(x, y)| {
-                    Rectangle::new([(x, y - 6), (x + 24, y + 6)], BLACK.mix(0.15).filled())
-                });
-            chart
-                .draw_series(std::iter::once(Rectangle::new(
-                    [(0.0, lo), (0.0, lo)],
-                    RED.mix(0.15).filled(),
-                )))
-                .map_err(de)?
-                .label("wheel airborne (engine)")
-                .legend(|(x, y)| {
-                    Rectangle::new([(x, y - 6), (x + 24, y + 6)], RED.mix(0.3).filled())
-                });
-            draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 14)?;
-        }
-        Ok(())
-    }
 }

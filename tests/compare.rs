@@ -6,7 +6,7 @@
 //! 0.02 % free vibration, 0.18 % / 0.06 % on the gentle bump.
 
 use halfcar::compare::{compare, CompareOptions};
-use halfcar::engine::nrmse;
+use halfcar::series::nrmse;
 use halfcar::Scene;
 use std::process::Command;
 

@@ -3,8 +3,9 @@
 //!
 //! Every tolerance states where its reference comes from and what error budget it allows.
 
-use halfcar::engine::{self, nrmse, EngineError, EngineRun, Simulation};
+use halfcar::engine::{self, EngineError, EngineRun, Simulation};
 use halfcar::linear::{modes, Matrices};
+use halfcar::series::nrmse;
 use halfcar::vehicle::{AxleId, GRAVITY_M_S2};
 use halfcar::Scene;
 use nalgebra::Vector4;

@@ -6,11 +6,11 @@
 use halfcar::linear::frf::{frf, frf_scene, transfer};
 use halfcar::linear::modes::damped_modes;
 use halfcar::linear::response::{
-    input_onset_s, peak_signed, pulse_at, rear_input_onset_s, respond, road_inputs, settle_time_s,
-    simulate, LinearResponse, WheelInputs,
+    pulse_at, respond, road_inputs, simulate, LinearResponse, WheelInputs,
 };
 use halfcar::linear::Matrices;
 use halfcar::scene::InitialState;
+use halfcar::series::{input_onset_s, peak_signed, settle_time_s};
 use halfcar::{Scene, Vehicle};
 use nalgebra::{Complex, Matrix4, Vector4};
 use std::path::Path;
@@ -79,9 +79,9 @@ fn budget(h: f64) -> f64 {
 #[test]
 fn paper_pulse_matches_converged_reference_within_1_percent_at_1ms() {
     let scene = paper_scene(0.001);
-    let r = respond(&scene);
+    let r = respond(&scene).unwrap();
     assert_eq!(r.len(), 4001);
-    let onset = rear_input_onset_s(&scene);
+    let onset = scene.rear_input_onset_s().unwrap();
     assert!((onset - 0.78).abs() < 1e-12, "onset {onset}");
     let settle = settle_time_s(&r.t_s, &r.heave_m, &r.pitch_rad, onset).expect("settles");
     let (eh, ep, es) = (
@@ -112,7 +112,7 @@ fn paper_pulse_error_shrinks_as_the_step_does() {
     // Second order: halving h should cut the error about 4×; require > 3× each time.
     let mut last: Option<(f64, f64)> = None;
     for dt in [0.002, 0.001, 0.0005, 0.00025] {
-        let r = respond(&paper_scene(dt));
+        let r = respond(&paper_scene(dt)).unwrap();
         let e = pointwise_error(&r, dt);
         let peak_err = rel(r.peak_heave_m(), REF_PEAK_HEAVE_M);
         eprintln!(
@@ -148,7 +148,7 @@ fn paper_pulse_error_shrinks_as_the_step_does() {
 #[test]
 fn body_first_moves_up_and_nose_up() {
     // The paper (section 4): "it tilts backwards and its center of gravity moves upwards".
-    let r = respond(&paper_scene(0.001));
+    let r = respond(&paper_scene(0.001)).unwrap();
     let k = r
         .heave_m
         .iter()
@@ -168,7 +168,7 @@ fn body_first_moves_up_and_nose_up() {
 #[test]
 fn pulse_inputs_are_the_papers_half_sine_rear_delayed() {
     let scene = paper_scene(0.001);
-    let u = road_inputs(&scene);
+    let u = road_inputs(&scene).unwrap();
     assert_eq!(u.len(), 4001);
     for k in 0..u.len() {
         let t = u.t_s[k];
@@ -275,8 +275,8 @@ fn free_vibration_scene_has_zero_onset_and_settles() {
         .to_string()
         + "\n[initial]\nheave_m = 0.02\n";
     let scene = Scene::from_toml_str(&text, Path::new("free.toml")).unwrap();
-    assert_eq!(rear_input_onset_s(&scene), 0.0);
-    let r = respond(&scene);
+    assert_eq!(scene.rear_input_onset_s().unwrap(), 0.0);
+    let r = respond(&scene).unwrap();
     assert_eq!(r.heave_m[0], 0.02);
     let s = settle_time_s(&r.t_s, &r.heave_m, &r.pitch_rad, 0.0).unwrap();
     // Slowest mode: ζω ≈ 0.361·2π·2.04 Hz ≈ 4.6/s; ln(50)/4.6 ≈ 0.85 s to reach 2 % of the
@@ -416,7 +416,7 @@ fn piecewise_linear_inputs_are_exact_at_any_step() {
 fn outputs_are_consistent_with_the_equations_of_motion() {
     let mut scene = paper_scene(0.001);
     scene.vehicle.seat_x_m = 0.35;
-    let r = respond(&scene);
+    let r = respond(&scene).unwrap();
     let v = scene.vehicle;
     for k in 0..r.len() {
         // Newton: M ÿ = F_f + F_r, J θ̈ = l_f F_f − l_r F_r.
@@ -486,9 +486,9 @@ fn bad_inputs_are_errors() {
 fn simulate_into_reuses_memory_and_gives_the_same_answer() {
     use halfcar::linear::response::simulate_into;
     let scene = paper_scene(0.001);
-    let inputs = road_inputs(&scene);
-    let fresh = respond(&scene);
-    let mut reused = respond(&paper_scene(0.002)); // different length and values
+    let inputs = road_inputs(&scene).unwrap();
+    let fresh = respond(&scene).unwrap();
+    let mut reused = respond(&paper_scene(0.002)).unwrap(); // different length and values
     simulate_into(&scene.vehicle, &inputs, &scene.initial, 0.001, &mut reused).unwrap();
     assert_eq!(reused, fresh);
     assert!(simulate_into(&scene.vehicle, &inputs, &scene.initial, 0.0, &mut reused).is_err());

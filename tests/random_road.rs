@@ -8,7 +8,7 @@
 mod common;
 
 use halfcar::road::random::{self, class_psd_m3, fft_in_place};
-use halfcar::road::{Road, Shape};
+use halfcar::road::Shape;
 use halfcar::scene::Obstacle;
 use halfcar::Scene;
 use std::path::Path;
@@ -122,15 +122,13 @@ fn rms_is_reproducible_for_a_seed_and_matches_the_class_integral() {
 #[test]
 fn the_road_shape_is_the_tapered_profile_and_starts_and_ends_level() {
     let p = random::generate(4, 50.0, 9);
-    let shape = Shape::from_obstacle(
-        &Obstacle::Random {
-            at_m: 5.0,
-            length_m: 50.0,
-            class_k: 4,
-            seed: 9,
-        },
-        5.0,
-    )
+    let shape = Obstacle::Random {
+        at_m: 5.0,
+        length_m: 50.0,
+        class_k: 4,
+        seed: 9,
+    }
+    .shape(5.0)
     .unwrap();
     let (a, b) = shape.extent_s_m();
     assert!(
@@ -176,9 +174,9 @@ fn a_random_obstacle_reaches_the_linear_model_and_the_engine() {
             seed: 11
         }]
     );
-    let road = Road::from_scene(&scene);
+    let road = scene.road();
     assert!(matches!(road.shapes[0], Shape::Samples { .. }));
-    let linear = halfcar::linear::response::respond(&scene);
+    let linear = halfcar::linear::response::respond(&scene).unwrap();
     let peak_front = linear
         .front_input_m
         .iter()
@@ -254,7 +252,7 @@ fn a_profile_csv_is_read_relative_to_the_scene_and_becomes_the_road() {
     assert_eq!(*at_m, 3.0);
     // 0.5 m rows resampled at 0.01 m: every row is a grid point.
     assert!((dx_m - 0.01).abs() < 1e-12 && heights.len() == 201);
-    let road = Road::from_scene(&scene);
+    let road = scene.road();
     for (x, h) in [
         (0.0, 0.0),
         (0.5, 0.02),
@@ -276,10 +274,10 @@ fn a_profile_csv_is_read_relative_to_the_scene_and_becomes_the_road() {
         csv2,
         "kind = \"profile\"\nfile = \"roads/measured.csv\"\n",
     );
-    let road = Road::from_scene(&Scene::load(&path).unwrap());
+    let road = Scene::load(&path).unwrap().road();
     assert!((road.height_m(2.5) - 0.01).abs() < 1e-12);
     // The linear model sees it through the envelope.
-    let r = halfcar::linear::response::respond(&Scene::load(&path).unwrap());
+    let r = halfcar::linear::response::respond(&Scene::load(&path).unwrap()).unwrap();
     assert!(r.front_input_m.iter().any(|&h| h > 0.005));
 }
 

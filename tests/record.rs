@@ -618,7 +618,7 @@ fn the_layout_shows_the_recorded_topics_and_fields() {
 #[test]
 fn compare_style_recording_carries_the_real_linear_response() {
     let s = scene(SHORT_LOG);
-    let linear = halfcar::linear::response::respond(&s);
+    let linear = halfcar::linear::response::respond(&s).unwrap();
     let dt_s = s.run.timestep_s;
     assert!(LinearPoint::at(&linear, -1.0, dt_s).is_none());
     assert!(LinearPoint::at(&linear, 1e6, dt_s).is_none());

@@ -2,7 +2,7 @@
 //! bridged pothole, a ramp's slope and crests; a brute-force check for every kind; the
 //! slope against finite differences; the scene's road inputs with several obstacles.
 
-use halfcar::linear::response::{geometric_shapes, rear_input_onset_s, road_inputs};
+use halfcar::linear::response::road_inputs;
 use halfcar::road::envelope::Envelope;
 use halfcar::road::Shape;
 use halfcar::Scene;
@@ -417,10 +417,10 @@ rear_lag_s = 0.1
 "#,
         18.0,
     );
-    let u = road_inputs(&s);
+    let u = road_inputs(&s).unwrap();
     let v = s.run.speed_m_s();
     let wb = s.vehicle.wheelbase_m();
-    let shapes = geometric_shapes(&s);
+    let shapes = s.geometric_shapes();
     assert_eq!(shapes.len(), 4, "the pulse is not rolled over");
     // Each axle sees the road through its own wheel radius, the rear wheelbase/V later.
     let front = Envelope::new(&shapes, 0.29).unwrap();
@@ -463,7 +463,7 @@ rear_lag_s = 0.1
     assert!((u.front_m[u.len() - 1] - 0.06).abs() < 1e-15);
     // The rear wheel (r = 0.35) first touches the log at s = 2.2 − 2·sqrt(0.35·0.2); its
     // contact starts at s = −wheelbase at t = 0.
-    let onset = rear_input_onset_s(&s);
+    let onset = s.rear_input_onset_s().unwrap();
     let expected = (2.2 - 2.0 * (0.35f64 * 0.2).sqrt() + wb) / v;
     assert!((onset - expected).abs() < 1e-9, "{onset} vs {expected}");
 }
@@ -506,7 +506,7 @@ fn zero_speed_scene_stands_still_and_bad_radius_is_an_error() {
         "[[obstacle]]\nkind = \"step\"\nat_m = 0.1\nheight_m = 0.05\n",
         0.0,
     );
-    let u = road_inputs(&s);
+    let u = road_inputs(&s).unwrap();
     // The front wheel stands 0.1 m before a 5 cm step: within reach of its 0.29 m radius, so
     // it rests on the corner, constant in time.
     let exact = 0.05 - sag(0.29, 0.1);

@@ -2,10 +2,11 @@
 
 use super::UsageError;
 use anyhow::{Context, Result};
+use halfcar::compare::CompareFigure;
 use halfcar::compare::{compare, compare_run, CompareOptions, Comparison};
 use halfcar::engine;
 use halfcar::linear::response::respond;
-use halfcar::plot::{self, CompareFigure};
+use halfcar::plot;
 use halfcar::record::{LinearPoint, RecordFile, RecordOptions};
 use halfcar::Scene;
 use serde_json::json;
@@ -88,14 +89,14 @@ pub fn run(args: Args) -> Result<()> {
                 scene_text: std::fs::read_to_string(&args.scene).ok(),
                 command: "compare".into(),
             };
-            let linear = respond(&scene);
+            let linear = respond(&scene).context("linear time response")?;
             let dt = scene.run.timestep_s;
             let mut rec = RecordFile::create(path, &scene, &record_options)?;
             let run = engine::run_observed(&scene, &mut |s| {
                 rec.observe(s, LinearPoint::at(&linear, s.t_s, dt))
             })?;
             rec.commit()?;
-            compare_run(&scene, run, &options)
+            compare_run(&scene, run, &options)?
         }
     };
     if let Some(path) = &args.csv {

@@ -4,9 +4,8 @@
 use super::UsageError;
 use anyhow::{Context, Result};
 use halfcar::linear::frf;
-use halfcar::linear::response::{
-    peak_signed, rear_input_onset_s, road_inputs, settle_time_s, simulate,
-};
+use halfcar::linear::response::{road_inputs, simulate};
+use halfcar::series::{peak_signed, settle_time_s};
 use halfcar::Scene;
 use serde_json::json;
 use std::path::PathBuf;
@@ -56,7 +55,7 @@ fn round_us(d: std::time::Duration) -> f64 {
 pub fn run(args: Args) -> Result<()> {
     let scene = Scene::load(&args.scene)?;
     let t_inputs = Instant::now();
-    let inputs = road_inputs(&scene);
+    let inputs = road_inputs(&scene).context("road inputs")?;
     let inputs_us = round_us(t_inputs.elapsed());
     let t_solve = Instant::now();
     let r = simulate(
@@ -67,7 +66,7 @@ pub fn run(args: Args) -> Result<()> {
     )
     .context("linear time response")?;
     let solve_us = round_us(t_solve.elapsed());
-    let onset = rear_input_onset_s(&scene);
+    let onset = scene.rear_input_onset_s().context("rear input onset")?;
     let settle = settle_time_s(&r.t_s, &r.heave_m, &r.pitch_rad, onset);
     if let Some(path) = &args.csv {
         r.to_table().save_csv(path)?;

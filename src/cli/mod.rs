@@ -73,11 +73,23 @@ fn exit_code(e: &anyhow::Error) -> i32 {
         || e.downcast_ref::<UsageError>().is_some()
     {
         2
-    } else if e.downcast_ref::<halfcar::engine::EngineError>().is_some() {
+    } else if diverged(e) {
         3
     } else {
         1
     }
+}
+
+/// Whether the error is the engine's divergence, however it reached the command.
+fn diverged(e: &anyhow::Error) -> bool {
+    use halfcar::compare::CompareError;
+    use halfcar::report::ReportError;
+    e.downcast_ref::<halfcar::engine::EngineError>().is_some()
+        || matches!(e.downcast_ref(), Some(CompareError::Engine(_)))
+        || matches!(
+            e.downcast_ref(),
+            Some(ReportError::Compare(CompareError::Engine(_)))
+        )
 }
 
 /// Prints a JSON value on stdout, pretty.

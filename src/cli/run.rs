@@ -59,8 +59,8 @@ pub fn summary(run: &EngineRun) -> Value {
         "min_speed_kmh": run.min_speed_kmh(),
         "climbed": run.climbed,
         "rear_input_start_s": run.rear_input_start_s,
-        "peak_front_rise_m": halfcar::engine::peak_abs(&run.wheels[0].rise_m),
-        "peak_rear_rise_m": halfcar::engine::peak_abs(&run.wheels[1].rise_m),
+        "peak_front_rise_m": halfcar::series::peak_abs(&run.wheels[0].rise_m),
+        "peak_rear_rise_m": halfcar::series::peak_abs(&run.wheels[1].rise_m),
     })
 }
 

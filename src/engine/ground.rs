@@ -17,7 +17,31 @@
 //! scenes do not combine them.
 
 use crate::road::{Road, Shape};
+use crate::scene::Scene;
 use rapier3d::prelude::*;
+
+/// Road beyond the car's path at each end, m.
+const ROAD_MARGIN_M: f64 = 10.0;
+
+/// Where the road's last shape ends along the track, m (0 for a flat road).
+pub fn road_end_s_m(road: &Road) -> f64 {
+    road.shapes
+        .iter()
+        .map(|s| s.extent_s_m().1)
+        .fold(0.0_f64, f64::max)
+}
+
+/// The colliders of a scene's road ([`colliders`]) over the stretch its car can reach: from
+/// behind the rear wheel at the start to past the front wheel at the end of the run or of
+/// the last obstacle, whichever is further, with [`ROAD_MARGIN_M`] at each end. The engine
+/// and the recording both draw exactly these.
+pub fn scene_colliders(scene: &Scene, road: &Road) -> Vec<Collider> {
+    let v = &scene.vehicle;
+    let travel_m = scene.run.speed_m_s() * scene.run.duration_s;
+    let x_min = -v.wheelbase_m() - v.rear.wheel_radius_m - ROAD_MARGIN_M;
+    let x_max = travel_m.max(road_end_s_m(road)) + v.front.wheel_radius_m + ROAD_MARGIN_M;
+    colliders(road, x_min, x_max, scene.engine.friction as f32)
+}
 
 /// Half width of the road across the track (z), m.
 const ROAD_HALF_WIDTH_M: f32 = 1.0;

@@ -36,14 +36,14 @@
 //! one world, each on its own road: the same results, at less cost per car (sweeps use it).
 
 pub mod ground;
-pub mod metrics;
 mod sim;
 
-pub use metrics::{nrmse, peak_abs, settle_time_s};
 pub use sim::{motor_damping, share_a_world, Simulation, MAX_CARS_PER_WORLD, REBASE_AT_M};
 
 use crate::output::Table;
+use crate::road::envelope::EnvelopeError;
 use crate::scene::Scene;
+use crate::series::{peak_signed, settle_time_s};
 use crate::vehicle::AxleId;
 
 /// Distance from its nominal position beyond which a body is taken to have diverged, m.
@@ -69,6 +69,9 @@ pub enum EngineError {
         /// Why, in words (the key that differs and its values).
         what: String,
     },
+    /// The road's envelope, which dates the rear wheel's input, could not be built.
+    #[error(transparent)]
+    Road(#[from] EnvelopeError),
     /// [`Simulation::step`] was called after the last step of the scene's duration.
     #[error("the run is finished ({steps} steps)")]
     Finished {
@@ -192,8 +195,8 @@ pub struct EngineRun {
     /// For `drive = "torque"`: whether both wheels got past every obstacle; `None` for the rig.
     pub climbed: Option<bool>,
     /// When the rear wheel's input begins, s (0 without obstacles): the origin of
-    /// [`EngineRun::settle_time_s`], from [`crate::linear::response::rear_input_onset_s`] so
-    /// both models measure settling from the same moment.
+    /// [`EngineRun::settle_time_s`], from [`Scene::rear_input_onset_s`] so both models
+    /// measure settling from the same moment.
     pub rear_input_start_s: f64,
 }
 
@@ -205,12 +208,12 @@ impl EngineRun {
 
     /// The heave of largest magnitude, signed, m (as the linear model reports it).
     pub fn peak_heave_m(&self) -> f64 {
-        crate::linear::response::peak_signed(&self.heave_m)
+        peak_signed(&self.heave_m)
     }
 
     /// The pitch of largest magnitude, signed, rad.
     pub fn peak_pitch_rad(&self) -> f64 {
-        crate::linear::response::peak_signed(&self.pitch_rad)
+        peak_signed(&self.pitch_rad)
     }
 
     /// Settling time after the rear wheel's input, s ([`settle_time_s`]); `None` if the run
@@ -305,7 +308,7 @@ pub fn run_observed_keeping(
         steps,
         stepping.as_secs_f64() * 1e6 / steps.max(1) as f64,
         climbed,
-        crate::linear::response::rear_input_onset_s(scene),
+        scene.rear_input_onset_s()?,
     ))
 }
 
@@ -337,19 +340,15 @@ pub fn run_many(scenes: &[Scene]) -> Result<Vec<EngineRun>, (usize, EngineError)
         }
     }
     let per_car_us = stepping.as_secs_f64() * 1e6 / (steps.max(1) * scenes.len()) as f64;
-    Ok(collectors
+    collectors
         .into_iter()
         .zip(scenes)
         .enumerate()
         .map(|(i, (c, scene))| {
-            c.finish(
-                steps,
-                per_car_us,
-                sim.car_climbed(i),
-                crate::linear::response::rear_input_onset_s(scene),
-            )
+            let onset = scene.rear_input_onset_s().map_err(|e| (i, e.into()))?;
+            Ok(c.finish(steps, per_car_us, sim.car_climbed(i), onset))
         })
-        .collect())
+        .collect()
 }
 
 /// Smallest gap between a wheel and the road for an interval without contact impulse to

@@ -22,9 +22,6 @@ fn drive_gain(max_torque_nm: f64, wheel_mass_kg: f64, wheel_radius_m: f64, dt_s:
     (max_torque_nm / DRIVE_FULL_TORQUE_ERROR_M_S).min(stable)
 }
 
-/// Road beyond the car's path, m, at each end.
-const ROAD_MARGIN_M: f64 = 10.0;
-
 /// Smallest share of k·h kept as numerical damping when c is (nearly) zero, so the motor's
 /// coefficients stay finite. Measured on the undamped car over 10 s at 1 ms
 /// (`tests/engine.rs`): at 1 % this damping alone drained 2.9 % of the energy (3.3 % drift in
@@ -331,17 +328,10 @@ impl Car {
         let substep = scene.run.timestep_s / e.solver_iterations as f64;
 
         // The road, long enough for the run.
-        let road = Road::from_scene(scene);
-        let travel = speed * scene.run.duration_s;
-        let road_end_s_m = road
-            .shapes
-            .iter()
-            .map(|s| s.extent_s_m().1)
-            .fold(0.0_f64, f64::max);
-        let x_min = -v.wheelbase_m() - v.rear.wheel_radius_m - ROAD_MARGIN_M;
-        let x_max = travel.max(road_end_s_m) + v.front.wheel_radius_m + ROAD_MARGIN_M;
+        let road = scene.road();
+        let road_end_s_m = ground::road_end_s_m(&road);
         let mut road_colliders = Vec::new();
-        for mut c in ground::colliders(&road, x_min, x_max, e.friction as f32) {
+        for mut c in ground::scene_colliders(scene, &road) {
             c.set_collision_groups(groups);
             road_colliders.push(world.insert_collider(c, None));
         }

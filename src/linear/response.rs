@@ -1,5 +1,5 @@
-//! Exact time response of the linear model to wheel-centre inputs, and the metrics read off
-//! it (peaks, settling time, when the rear input begins).
+//! Exact time response of the linear model to wheel-centre inputs, and a scene's road as
+//! those inputs.
 //!
 //! ## Method
 //!
@@ -26,9 +26,9 @@
 
 use super::model::Matrices;
 use crate::output::Table;
-use crate::road::envelope::Envelope;
-use crate::road::Shape;
+use crate::road::envelope::{Envelope, EnvelopeError};
 use crate::scene::{InitialState, Obstacle, Scene};
+use crate::series::peak_signed;
 use crate::vehicle::{AxleId, Vehicle};
 use nalgebra::{Matrix2, Matrix4, Matrix4x2, SMatrix};
 
@@ -109,6 +109,9 @@ pub enum ResponseError {
         /// Sample index.
         index: usize,
     },
+    /// The road's envelope could not be built.
+    #[error(transparent)]
+    Road(#[from] EnvelopeError),
 }
 
 /// The time response: one value per input sample in every column.
@@ -403,18 +406,6 @@ pub fn simulate_into(
     Ok(())
 }
 
-/// The geometric shapes of a scene's road: every obstacle but pulses (which are prescribed
-/// at the wheel centres, not rolled over).
-pub fn geometric_shapes(scene: &Scene) -> Vec<Shape> {
-    let v = scene.run.speed_m_s();
-    scene
-        .obstacles
-        .iter()
-        .filter(|o| !matches!(o, Obstacle::Pulse { .. }))
-        .filter_map(|o| Shape::from_obstacle(o, v))
-        .collect()
-}
-
 /// The paper's pulse at time `t_s`: A·sin(ω(t − start)) for 0 ≤ t − start ≤ π/ω, else 0;
 /// returns (height m, rate m/s).
 pub fn pulse_at(amplitude_m: f64, omega_rad_s: f64, start_s: f64, t_s: f64) -> (f64, f64) {
@@ -435,7 +426,7 @@ pub fn pulse_at(amplitude_m: f64, omega_rad_s: f64, start_s: f64, t_s: f64) -> (
 ///   rate is V times the envelope's slope.
 /// - Several obstacles: the geometric road is one surface (see [`crate::road::Road`]), and
 ///   pulses add to its envelope.
-pub fn road_inputs(scene: &Scene) -> WheelInputs {
+pub fn road_inputs(scene: &Scene) -> Result<WheelInputs, ResponseError> {
     let n = scene.run.steps() + 1;
     let dt = scene.run.timestep_s;
     let v = scene.run.speed_m_s();
@@ -448,11 +439,10 @@ pub fn road_inputs(scene: &Scene) -> WheelInputs {
         rear_rate_m_s: vec![0.0; n],
         t_s,
     };
-    let shapes = geometric_shapes(scene);
+    let shapes = scene.geometric_shapes();
     if !shapes.is_empty() {
         for (axle, offset) in [(AxleId::Front, 0.0), (AxleId::Rear, -wheelbase)] {
-            let env = Envelope::new(&shapes, scene.vehicle.axle(axle).wheel_radius_m)
-                .expect("a validated scene has positive finite wheel radii");
+            let env = Envelope::new(&shapes, scene.vehicle.axle(axle).wheel_radius_m)?;
             let (h, r) = match axle {
                 AxleId::Front => (&mut inputs.front_m, &mut inputs.front_rate_m_s),
                 AxleId::Rear => (&mut inputs.rear_m, &mut inputs.rear_rate_m_s),
@@ -483,95 +473,16 @@ pub fn road_inputs(scene: &Scene) -> WheelInputs {
             }
         }
     }
-    inputs
+    Ok(inputs)
 }
 
 /// The time response of a scene: its road inputs ([`road_inputs`]) from its initial state.
-pub fn respond(scene: &Scene) -> LinearResponse {
-    let inputs = road_inputs(scene);
+pub fn respond(scene: &Scene) -> Result<LinearResponse, ResponseError> {
+    let inputs = road_inputs(scene)?;
     simulate(
         &scene.vehicle,
         &inputs,
         &scene.initial,
         scene.run.timestep_s,
     )
-    .expect("a validated scene gives a positive timestep and consistent finite inputs")
-}
-
-/// The value of largest magnitude, signed (0 for an empty slice).
-pub fn peak_signed(values: &[f64]) -> f64 {
-    values
-        .iter()
-        .copied()
-        .fold(0.0, |best, v| if v.abs() > best.abs() { v } else { best })
-}
-
-/// The time at which `values` last leave the band |v| ≤ `band`·max|v|, interpolated
-/// linearly between the samples either side, s. `Some(t[0])` if they never leave it, `None`
-/// if they are still outside it at the last sample.
-pub fn band_exit_s(t_s: &[f64], values: &[f64], band: f64) -> Option<f64> {
-    let n = t_s.len().min(values.len());
-    let limit = band * peak_signed(&values[..n]).abs();
-    let last_out = (0..n).rev().find(|&k| values[k].abs() > limit);
-    match last_out {
-        None => t_s.first().copied(),
-        Some(k) if k + 1 >= n => None,
-        Some(k) => {
-            let a = values[k].abs() - limit;
-            let b = values[k + 1].abs() - limit;
-            Some(t_s[k] + (t_s[k + 1] - t_s[k]) * a / (a - b))
-        }
-    }
-}
-
-/// Settling time, s: the time from `from_s` until heave and pitch both stay within 2 % of
-/// their peak magnitudes (peaks over the whole series); the last exit from each band is
-/// interpolated between samples. 0 if both are already settled at `from_s`; `None` if either
-/// is still outside its band at the end of the series.
-pub fn settle_time_s(t_s: &[f64], heave_m: &[f64], pitch_rad: &[f64], from_s: f64) -> Option<f64> {
-    const BAND: f64 = 0.02;
-    let heave = band_exit_s(t_s, heave_m, BAND)?;
-    let pitch = band_exit_s(t_s, pitch_rad, BAND)?;
-    Some((heave.max(pitch) - from_s).max(0.0))
-}
-
-/// When a sampled input first departs from rest: the time of the last sample with
-/// |y| ≤ `tolerance_m` before the first one above it, s. `None` if it never departs.
-pub fn input_onset_s(t_s: &[f64], y_m: &[f64], tolerance_m: f64) -> Option<f64> {
-    let first = y_m.iter().position(|v| v.abs() > tolerance_m)?;
-    Some(t_s[first.saturating_sub(1)])
-}
-
-/// When the rear wheel's input begins in a scene, s: for a pulse its start plus
-/// `rear_lag_s`; for geometric obstacles the first time the rear wheel's envelope departs
-/// from 0 (to ~1e-12 m of track); the earliest of these. 0 when the rear wheel meets nothing
-/// during the run (free vibration).
-pub fn rear_input_onset_s(scene: &Scene) -> f64 {
-    let mut onset = f64::INFINITY;
-    for o in &scene.obstacles {
-        if let Obstacle::Pulse {
-            start_s,
-            rear_lag_s,
-            ..
-        } = *o
-        {
-            onset = onset.min(start_s + rear_lag_s);
-        }
-    }
-    let shapes = geometric_shapes(scene);
-    let v = scene.run.speed_m_s();
-    if !shapes.is_empty() && v > 0.0 {
-        let env = Envelope::new(&shapes, scene.vehicle.rear.wheel_radius_m)
-            .expect("a validated scene has positive finite wheel radii");
-        let s0 = -scene.vehicle.wheelbase_m();
-        let s1 = s0 + v * scene.run.duration_s;
-        if let Some(s) = env.first_departure_s_m(s0, s1) {
-            onset = onset.min((s - s0) / v);
-        }
-    }
-    if onset.is_finite() && onset <= scene.run.duration_s {
-        onset
-    } else {
-        0.0
-    }
 }

@@ -43,7 +43,7 @@
 //! let path = std::path::Path::new("scenes/baja-log.toml");
 //! let text = std::fs::read_to_string(path)?;
 //! let scene = halfcar::Scene::from_toml_str(&text, path)?;
-//! let linear = halfcar::linear::response::respond(&scene);
+//! let linear = halfcar::linear::response::respond(&scene)?;
 //! let options = RecordOptions {
 //!     rate_hz: 100.0,
 //!     scene_text: Some(text),
@@ -62,10 +62,10 @@
 //!
 //! ## Files
 //!
-//! [`RecordFile`] writes beside the target, as `output::temp_path` names it, and renames it
-//! over the target only on [`RecordFile::commit`]; dropped without a commit (a failed run,
-//! a panic) it removes the temporary file. A killed process leaves at most that dot-named
-//! temporary file, never a file at the target path.
+//! [`RecordFile`] writes through [`AtomicFile`]: beside the target, renamed over it only on
+//! [`RecordFile::commit`]; dropped without a commit (a failed run, a panic) it removes the
+//! temporary file. A killed process leaves at most that dot-named temporary file, never a
+//! file at the target path.
 
 mod axes;
 mod messages;
@@ -74,14 +74,13 @@ mod scene3d;
 pub use messages::Time;
 
 use crate::engine::Sample;
-use crate::output::temp_path;
+use crate::output::{AtomicFile, WriteError};
 use crate::scene::{Drive, Scene, WheelShape};
 use mcap::records::{MessageHeader, Metadata};
 use mcap::write::{WriteOptions, Writer};
 use messages::{FrameTransform, LinearSignals, Signals, WheelSignals};
 use std::collections::BTreeMap;
-use std::fs::File;
-use std::io::{BufWriter, Seek, Write};
+use std::io::{Seek, Write};
 use std::path::{Path, PathBuf};
 
 /// Default recording rate, Hz.
@@ -109,14 +108,8 @@ const CHUNK_SIZE_BYTES: u64 = 1024 * 1024;
 #[derive(Debug, thiserror::Error)]
 pub enum RecordError {
     /// The file could not be created, written, synced or renamed.
-    #[error("cannot write the recording {path}: {source}")]
-    Io {
-        /// The target path.
-        path: PathBuf,
-        /// The I/O error.
-        #[source]
-        source: std::io::Error,
-    },
+    #[error("cannot write the recording {}: {}", .0.path.display(), .0.source)]
+    Io(#[from] WriteError),
     /// The MCAP writer failed (usually an I/O error underneath).
     #[error("cannot write the recording: {0}")]
     Mcap(#[from] mcap::McapError),
@@ -468,13 +461,13 @@ fn metadata(scene: &Scene, options: &RecordOptions, rate_hz: f64) -> BTreeMap<St
     m
 }
 
-/// A recording to a file, written atomically: into a temporary file beside the target,
-/// renamed over it by [`RecordFile::commit`]. Dropped without a commit, it removes the
-/// temporary file and leaves the target untouched.
+/// A recording to a file, written atomically ([`AtomicFile`]): into a temporary file beside
+/// the target, renamed over it by [`RecordFile::commit`]. Dropped without a commit, it
+/// removes the temporary file and leaves the target untouched.
 pub struct RecordFile {
-    recorder: Option<Recorder<BufWriter<File>>>,
-    tmp: PathBuf,
+    recorder: Recorder<AtomicFile>,
     target: PathBuf,
+    tmp: PathBuf,
 }
 
 impl RecordFile {
@@ -484,20 +477,14 @@ impl RecordFile {
         scene: &Scene,
         options: &RecordOptions,
     ) -> Result<RecordFile, RecordError> {
-        let tmp = temp_path(target);
-        let io = |source| RecordError::Io {
-            path: target.to_path_buf(),
-            source,
-        };
-        let file = File::create(&tmp).map_err(io)?;
-        let mut out = RecordFile {
-            recorder: None,
-            tmp,
+        let file = AtomicFile::create(target)?;
+        let tmp = file.temp_path().to_path_buf();
+        // On error the file drops and removes itself.
+        Ok(RecordFile {
+            recorder: Recorder::new(file, scene, options)?,
             target: target.to_path_buf(),
-        };
-        // On error `out` drops and removes the temporary file.
-        out.recorder = Some(Recorder::new(BufWriter::new(file), scene, options)?);
-        Ok(out)
+            tmp,
+        })
     }
 
     /// The target path.
@@ -512,38 +499,13 @@ impl RecordFile {
 
     /// Offers a sample ([`Recorder::observe`]).
     pub fn observe(&mut self, sample: &Sample, linear: Option<LinearPoint>) {
-        if let Some(r) = self.recorder.as_mut() {
-            r.observe(sample, linear);
-        }
+        self.recorder.observe(sample, linear);
     }
 
     /// Finishes the recording, syncs it and renames it over the target.
-    pub fn commit(mut self) -> Result<RecordStats, RecordError> {
-        let recorder = self
-            .recorder
-            .take()
-            .expect("a RecordFile holds its recorder until commit");
-        let io = |source| RecordError::Io {
-            path: self.target.clone(),
-            source,
-        };
-        let (buffered, stats) = recorder.finish()?;
-        let file = buffered.into_inner().map_err(|e| io(e.into_error()))?;
-        file.sync_all().map_err(io)?;
-        drop(file);
-        std::fs::rename(&self.tmp, &self.target).map_err(io)?;
-        // Renamed: nothing left to remove.
-        self.tmp = PathBuf::new();
+    pub fn commit(self) -> Result<RecordStats, RecordError> {
+        let (file, stats) = self.recorder.finish()?;
+        file.commit()?;
         Ok(stats)
-    }
-}
-
-impl Drop for RecordFile {
-    fn drop(&mut self) {
-        // Drop the writer first (it closes the file), then remove what it wrote.
-        self.recorder = None;
-        if !self.tmp.as_os_str().is_empty() {
-            let _ = std::fs::remove_file(&self.tmp);
-        }
     }
 }

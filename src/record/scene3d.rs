@@ -5,13 +5,10 @@ use super::axes::{self, Pose, Quat, Vec3};
 use super::messages::{Color, Cube, Cylinder, KeyValue, SceneEntity, SceneUpdate, TriangleList};
 use super::{FRAME_CHASSIS, FRAME_WHEELS, FRAME_WORLD};
 use crate::engine::ground;
-use crate::road::Road;
 use crate::scene::Scene;
 use crate::vehicle::AxleId;
 use rapier3d::prelude::Pose as RapierPose;
 
-/// Road drawn beyond the car's path at each end, m.
-const ROAD_MARGIN_M: f64 = 10.0;
 /// Most segments drawn along one smooth profile (a long washboard is resampled).
 const MAX_PROFILE_SEGMENTS: usize = 4_000;
 /// Height of the body box drawn around the CG, m (a stand-in: the chassis has no collider).
@@ -69,21 +66,11 @@ fn pose_of(p: &RapierPose) -> Pose {
 }
 
 /// The road of a scene as one entity in the world frame: exactly the colliders the engine
-/// builds ([`ground::colliders`]): level cuboids as boxes, smooth profiles (heightfields) as
-/// triangle strips across the road, logs as cylinders.
+/// builds ([`ground::scene_colliders`]): level cuboids as boxes, smooth profiles
+/// (heightfields) as triangle strips across the road, logs as cylinders.
 pub fn road_entity(scene: &Scene) -> SceneEntity {
-    let v = &scene.vehicle;
-    let road = Road::from_scene(scene);
-    let travel_m = scene.run.speed_m_s() * scene.run.duration_s;
-    let road_end_m = road
-        .shapes
-        .iter()
-        .map(|s| s.extent_s_m().1)
-        .fold(0.0_f64, f64::max);
-    let x_min = -v.wheelbase_m() - v.rear.wheel_radius_m - ROAD_MARGIN_M;
-    let x_max = travel_m.max(road_end_m) + v.front.wheel_radius_m + ROAD_MARGIN_M;
     let mut e = SceneEntity::new(FRAME_WORLD, "road", false);
-    for c in ground::colliders(&road, x_min, x_max, scene.engine.friction as f32) {
+    for c in ground::scene_colliders(scene, &scene.road()) {
         let pose = pose_of(c.position());
         let shape = c.shape();
         if let Some(b) = shape.as_cuboid() {

@@ -7,16 +7,15 @@ pub mod figures;
 pub mod time_criteria;
 
 use crate::comfort::{self, Comfort, ComfortError};
-use crate::compare::{compare, CompareOptions, Comparison};
+use crate::compare::CompareFigure;
+use crate::compare::{compare, CompareError, CompareOptions, Comparison};
 use crate::criteria::{self, Criterion};
-use crate::engine::EngineError;
 use crate::linear::frf::{frf_scene, notches_hz, FrequencyResponse};
-use crate::linear::response::respond;
+use crate::linear::response::{respond, ResponseError};
 use crate::linear::{modes, Mode, ModeKind};
 use crate::output::{write_atomic, WriteError};
-use crate::plot::{self, CompareFigure, Figure, PlotError};
+use crate::plot::{self, PlotError};
 use crate::road::random::class_letter;
-use crate::road::Road;
 use crate::scene::{InitialState, Obstacle, Scene};
 use crate::vehicle::AxleId;
 use figures::{ComfortFigure, FrfFigure, ModeShapesFigure, RoadInputFigure};
@@ -26,23 +25,18 @@ use std::path::{Path, PathBuf};
 /// A report could not be made.
 #[derive(Debug, thiserror::Error)]
 pub enum ReportError {
-    /// The engine run failed.
+    /// The comparison failed (the engine diverged, or the linear model could not be solved).
     #[error(transparent)]
-    Engine(#[from] EngineError),
+    Compare(#[from] CompareError),
+    /// The linear model of the comfort run could not be solved.
+    #[error(transparent)]
+    Linear(#[from] ResponseError),
     /// A figure could not be drawn.
     #[error(transparent)]
     Plot(#[from] PlotError),
     /// The report could not be written.
     #[error(transparent)]
     Write(#[from] WriteError),
-    /// A figure file could not be read back.
-    #[error("cannot read the figure {path}: {message}")]
-    Figure {
-        /// The figure's temporary file.
-        path: PathBuf,
-        /// What the system said.
-        message: String,
-    },
     /// The comfort measures could not be computed.
     #[error(transparent)]
     Comfort(#[from] ComfortError),
@@ -147,7 +141,7 @@ pub fn comfort_run(
     let Some(s) = comfort_scene(scene, options) else {
         return Ok(None);
     };
-    let r = respond(&s);
+    let r = respond(&s)?;
     let (c, weighted) = comfort::evaluate(
         &r.seat_acceleration_m_s2,
         COMFORT_TIMESTEP_S,
@@ -167,7 +161,8 @@ pub fn build(scene: &Scene, options: &ReportOptions) -> Result<Report, ReportErr
     let modes = modes(&scene.vehicle);
     let criteria = criteria::evaluate(&scene.vehicle, &modes);
     let comparison = compare(scene, &options.compare)?;
-    let time_criteria = time_criteria::evaluate(scene, &comparison.linear);
+    let onset_s = comparison.engine.rear_input_start_s;
+    let time_criteria = time_criteria::evaluate(scene, &comparison.linear, onset_s);
     let frf = frf_scene(scene, 0.2, 30.0, 800).ok();
     let comfort = comfort_run(scene, options)?;
     Ok(Report {
@@ -202,26 +197,6 @@ pub fn base64(bytes: &[u8]) -> String {
         }
     }
     out
-}
-
-/// Draws a figure to PNG bytes, through a hidden temporary file in `dir`.
-fn png(
-    dir: &Path,
-    name: &str,
-    size: (u32, u32),
-    figure: &impl Figure,
-) -> Result<Vec<u8>, ReportError> {
-    let path = dir.join(format!(".report-{name}-{}.png", std::process::id()));
-    let result = plot::render(&path, size, figure)
-        .map_err(ReportError::from)
-        .and_then(|()| {
-            std::fs::read(&path).map_err(|e| ReportError::Figure {
-                path: path.clone(),
-                message: e.to_string(),
-            })
-        });
-    let _ = std::fs::remove_file(&path);
-    result
 }
 
 fn esc(s: &str) -> String {
@@ -333,8 +308,8 @@ pub const SECTIONS: [(&str, &str); 8] = [
     ("verdict", "Validity of the linear model"),
 ];
 
-/// Renders the report as HTML, drawing the figures through temporary files in `dir`.
-pub fn to_html(r: &Report, dir: &Path) -> Result<String, ReportError> {
+/// Renders the report as HTML, with every figure embedded.
+pub fn to_html(r: &Report) -> Result<String, ReportError> {
     let s = &r.scene;
     let v = &s.vehicle;
     let mut h = String::new();
@@ -435,9 +410,7 @@ pub fn to_html(r: &Report, dir: &Path) -> Result<String, ReportError> {
         );
     }
     h.push_str("</table>\n<p>A mode whose oscillation centre lies inside the wheelbase is a pitch mode, outside it a bounce mode. The drawing shows the body line at both extremes of each mode (scaled), the axles, and the node.</p>\n");
-    let fig = png(
-        dir,
-        "modes",
+    let fig = plot::png_bytes(
         (1200, 420),
         &ModeShapesFigure {
             vehicle: v,
@@ -459,14 +432,13 @@ pub fn to_html(r: &Report, dir: &Path) -> Result<String, ReportError> {
     h.push_str(&time_criteria::explanation_html(
         &r.scene,
         &r.comparison.linear,
+        r.comparison.engine.rear_input_start_s,
     ));
 
     // 4. Road input.
     section(&mut h, 3);
     let c = &r.comparison;
-    let fig = png(
-        dir,
-        "input",
+    let fig = plot::png_bytes(
         (1200, 420),
         &RoadInputFigure {
             t_s: &c.envelope_inputs.t_s,
@@ -479,9 +451,7 @@ pub fn to_html(r: &Report, dir: &Path) -> Result<String, ReportError> {
 
     // 5. Response.
     section(&mut h, 4);
-    let fig = png(
-        dir,
-        "compare",
+    let fig = plot::png_bytes(
         (1200, 800),
         &CompareFigure {
             comparison: c,
@@ -525,9 +495,7 @@ pub fn to_html(r: &Report, dir: &Path) -> Result<String, ReportError> {
             let freq = f.frequencies_hz();
             let hn = notches_hz(&freq, &f.heave_gain());
             let pn = notches_hz(&freq, &f.pitch_gain_rad_per_m());
-            let fig = png(
-                dir,
-                "frf",
+            let fig = plot::png_bytes(
                 (1200, 900),
                 &FrfFigure {
                     frf: f,
@@ -564,15 +532,13 @@ pub fn to_html(r: &Report, dir: &Path) -> Result<String, ReportError> {
     section(&mut h, 6);
     match &r.comfort {
         Some(cr) => {
-            let road = Road::from_scene(&cr.scene);
+            let road = cr.scene.road();
             let s_max = (cr.scene.run.speed_m_s() * cr.scene.run.duration_s).min(60.0);
             let road_s: Vec<f64> = (0..=6000).map(|i| s_max * i as f64 / 6000.0).collect();
             let road_h: Vec<f64> = road_s.iter().map(|&x| road.height_m(x)).collect();
             let modes_hz: Vec<f64> = r.modes.iter().map(|m| m.frequency_hz).collect();
             let k = &cr.comfort;
-            let fig = png(
-                dir,
-                "comfort",
+            let fig = plot::png_bytes(
                 (1200, 1000),
                 &ComfortFigure {
                     road_s_m: &road_s,
@@ -674,16 +640,12 @@ pub fn write(scene: &Scene, options: &ReportOptions, dir: &Path) -> Result<PathB
         source,
     })?;
     let report = build(scene, options)?;
-    let html = to_html(&report, dir)?;
+    let html = to_html(&report)?;
     let path = dir.join("report.html");
     write_atomic(&path, |w| {
         use std::io::Write as _;
-        w.write_all(html.as_bytes()).map_err(|source| {
-            ReportError::Write(WriteError {
-                path: path.clone(),
-                source,
-            })
-        })
+        w.write_all(html.as_bytes())
+            .map_err(|e| ReportError::Write(w.error(e)))
     })?;
     Ok(path)
 }

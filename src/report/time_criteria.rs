@@ -18,12 +18,10 @@
 
 use crate::criteria::Criterion;
 use crate::linear::modes;
-use crate::linear::response::{
-    input_onset_s, peak_signed, rear_input_onset_s, settle_time_s, simulate, LinearResponse,
-    WheelInputs,
-};
+use crate::linear::response::{simulate, LinearResponse, WheelInputs};
 use crate::scene::InitialState;
 use crate::scene::Scene;
+use crate::series::{input_onset_s, peak_signed, settle_time_s};
 use crate::vehicle::Vehicle;
 use std::fmt::Write as _;
 
@@ -111,8 +109,9 @@ pub fn first_peak_s(t_s: &[f64], values: &[f64], from_s: f64) -> Option<f64> {
     })
 }
 
-/// The time-response criteria of the linear model's response `r` to `scene`.
-pub fn evaluate(scene: &Scene, r: &LinearResponse) -> Vec<Criterion> {
+/// The time-response criteria of the linear model's response `r` to `scene`, whose rear
+/// wheel's input begins at `rear_onset_s` ([`Scene::rear_input_onset_s`]).
+pub fn evaluate(scene: &Scene, r: &LinearResponse, rear_onset_s: f64) -> Vec<Criterion> {
     let (lo, hi) = SAMANT_BAND_S;
     let start = excitation_s(scene, r);
     let mut out = vec![criterion(
@@ -150,7 +149,7 @@ pub fn evaluate(scene: &Scene, r: &LinearResponse) -> Vec<Criterion> {
         SAMANT,
     ));
     let from = if scene.initial.is_rest() {
-        rear_input_onset_s(scene)
+        rear_onset_s
     } else {
         0.0
     };
@@ -168,7 +167,7 @@ pub fn evaluate(scene: &Scene, r: &LinearResponse) -> Vec<Criterion> {
 
 /// The explanation under the table: which reading the citation fits, with the modal
 /// estimate of the 2 % settling time.
-pub fn explanation_html(scene: &Scene, r: &LinearResponse) -> String {
+pub fn explanation_html(scene: &Scene, r: &LinearResponse, rear_onset_s: f64) -> String {
     let mut h = String::new();
     let modes = modes(&scene.vehicle);
     h.push_str("<p>Samant's 0.2–0.5 s is tested two ways. <b>As 2 % settling</b>: a mode's envelope decays as e<sup>−ζωt</sup>, so settling to 2 % takes −ln 0.02/(ζω<sub>n</sub>) =");
@@ -211,7 +210,7 @@ pub fn explanation_html(scene: &Scene, r: &LinearResponse) -> String {
             .collect::<Vec<_>>()
             .join(", "),
         fmt(first),
-        fmt(settle_time_s(&r.t_s, &r.heave_m, &r.pitch_rad, if scene.initial.is_rest() { rear_input_onset_s(scene) } else { 0.0 }))
+        fmt(settle_time_s(&r.t_s, &r.heave_m, &r.pitch_rad, if scene.initial.is_rest() { rear_onset_s } else { 0.0 }))
     );
     h
 }

@@ -3,15 +3,13 @@
 //!
 //! Every obstacle but the log is a height profile h(s). The log is a solid cylinder resting on
 //! the ground, which is not a height function where a small wheel meets its lower half, so it
-//! keeps its own exact geometry ([`Shape::Circle`]). The `pulse` obstacle is prescribed at the
-//! wheel centres; as a road it becomes the half-sine bump whose crossing at the scene speed
-//! gives the same front input ([`Shape::from_obstacle`]).
+//! keeps its own exact geometry ([`Shape::Circle`]). Nothing here knows of scenes; the
+//! scene module turns obstacles into shapes.
 
 pub mod envelope;
 pub mod profile;
 pub mod random;
 
-use crate::scene::{Obstacle, Scene};
 use std::sync::Arc;
 
 /// One obstacle as geometry along the track.
@@ -62,101 +60,6 @@ pub enum Shape {
 }
 
 impl Shape {
-    /// The road geometry of an obstacle. A pulse needs the scene speed (m/s) to become a
-    /// shape; at zero speed it has none and `None` is returned.
-    pub fn from_obstacle(o: &Obstacle, speed_m_s: f64) -> Option<Shape> {
-        if let Obstacle::Profile {
-            at_m,
-            dx_m,
-            heights,
-            ..
-        } = o
-        {
-            return Some(Shape::Samples {
-                start_s_m: *at_m,
-                dx_m: *dx_m,
-                heights: heights.clone(),
-            });
-        }
-        Some(match *o {
-            Obstacle::Profile { .. } => unreachable!("handled above"),
-            Obstacle::Log { at_m, diameter_m } => Shape::Circle {
-                centre_s_m: at_m + diameter_m / 2.0,
-                radius_m: diameter_m / 2.0,
-            },
-            Obstacle::Bump {
-                at_m,
-                height_m,
-                length_m,
-            } => Shape::Haversine {
-                start_s_m: at_m,
-                height_m,
-                length_m,
-            },
-            Obstacle::Step { at_m, height_m } => Shape::Step {
-                start_s_m: at_m,
-                height_m,
-            },
-            Obstacle::Pothole {
-                at_m,
-                depth_m,
-                length_m,
-            } => Shape::Pothole {
-                start_s_m: at_m,
-                depth_m,
-                length_m,
-            },
-            Obstacle::Ramp {
-                at_m,
-                height_m,
-                length_m,
-            } => Shape::Ramp {
-                start_s_m: at_m,
-                height_m,
-                length_m,
-            },
-            Obstacle::Washboard {
-                at_m,
-                amplitude_m,
-                wavelength_m,
-                count,
-            } => Shape::Washboard {
-                start_s_m: at_m,
-                amplitude_m,
-                wavelength_m,
-                count,
-            },
-            Obstacle::Random {
-                at_m,
-                length_m,
-                class_k,
-                seed,
-            } => {
-                let (dx_m, heights) = random::random_road(class_k, length_m, seed);
-                Shape::Samples {
-                    start_s_m: at_m,
-                    dx_m,
-                    heights,
-                }
-            }
-            Obstacle::Pulse {
-                amplitude_m,
-                omega_rad_s,
-                start_s,
-                ..
-            } => {
-                if speed_m_s <= 0.0 {
-                    return None;
-                }
-                Shape::HalfSine {
-                    start_s_m: speed_m_s * start_s,
-                    height_m: amplitude_m,
-                    length_m: std::f64::consts::PI * speed_m_s / omega_rad_s,
-                }
-            }
-        })
-    }
-
     /// Where the shape begins and ends along the track, m. A step and a ramp end where
     /// their change is complete.
     pub fn extent_s_m(&self) -> (f64, f64) {
@@ -313,26 +216,14 @@ impl Shape {
     }
 }
 
-/// The whole road of a scene: flat ground plus its obstacle shapes.
+/// A whole road: flat ground plus its shapes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Road {
-    /// The obstacles' shapes, in scene order (pulses included as half sines when speed > 0).
+    /// The shapes, in order.
     pub shapes: Vec<Shape>,
 }
 
 impl Road {
-    /// The road of a scene.
-    pub fn from_scene(scene: &Scene) -> Road {
-        let v = scene.run.speed_m_s();
-        Road {
-            shapes: scene
-                .obstacles
-                .iter()
-                .filter_map(|o| Shape::from_obstacle(o, v))
-                .collect(),
-        }
-    }
-
     /// Surface height at `s_m`, m: the profile shapes add; a log stands on top of them as
     /// the higher of the two.
     pub fn height_m(&self, s_m: f64) -> f64 {

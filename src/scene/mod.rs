@@ -8,6 +8,7 @@
 
 mod error;
 pub mod file;
+mod road;
 mod validate;
 
 pub use error::{LoadError, SceneError};

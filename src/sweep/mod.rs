@@ -34,8 +34,8 @@
 
 pub mod figure;
 
-use crate::compare::{compare, compare_run, CompareOptions, Comparison};
-use crate::engine::{run_many, share_a_world, EngineError};
+use crate::compare::{compare, compare_run, CompareError, CompareOptions, Comparison};
+use crate::engine::{run_many, share_a_world};
 use crate::output::Table;
 use crate::scene::file::SceneFile;
 use crate::scene::{validate_in, LoadError, Scene, SceneError};
@@ -630,11 +630,11 @@ impl Sweep {
     /// unchanged: a car moves the same alone as beside others).
     fn run_batch(&self, batch: &[&(usize, Scene)], options: &CompareOptions) -> Vec<PointResult> {
         let scenes: Vec<Scene> = batch.iter().map(|(_, s)| s.clone()).collect();
-        let outcomes: Vec<Result<PointMetrics, EngineError>> = match run_many(&scenes) {
+        let outcomes: Vec<Result<PointMetrics, CompareError>> = match run_many(&scenes) {
             Ok(runs) => runs
                 .into_iter()
                 .zip(&scenes)
-                .map(|(run, scene)| Ok(PointMetrics::new(&compare_run(scene, run, options))))
+                .map(|(run, scene)| compare_run(scene, run, options).map(|c| PointMetrics::new(&c)))
                 .collect(),
             Err(_) => scenes
                 .iter()
@@ -806,7 +806,7 @@ pub struct PointResult {
     /// The swept values, one per axis.
     pub values: Vec<f64>,
     /// The metrics, or how the engine diverged.
-    pub outcome: Result<PointMetrics, EngineError>,
+    pub outcome: Result<PointMetrics, CompareError>,
 }
 
 impl PointResult {

@@ -1,34 +1,9 @@
-//! Engine versus linear model on one scene: alignment, metrics, lift-off and the validity
-//! verdict.
-//!
-//! Both models are measured from static equilibrium and sampled at the same times
-//! t_k = k·dt. Two linear predictions are made:
-//!
-//! - **envelope**: the linear model driven by the geometric envelope of the road, the rise of
-//!   a rigid wheel's centre rolling over it ([`crate::linear::response::road_inputs`]) — what a
-//!   designer would do by hand;
-//! - **measured**: the linear model driven by the wheel-centre paths the engine actually
-//!   produced. It sees the same spring inputs as the engine's chassis, so what remains
-//!   between it and the engine is chassis-dynamics error (large angles, the geometry of the
-//!   suspension axes); the envelope prediction adds the contact effects on top (lift-off,
-//!   contact softness, the tyre not following the road).
-//!
-//! ## The verdict
-//!
-//! `linear_valid` is true when no wheel leaves the ground, the NRMSE of heave and of pitch of
-//! the envelope prediction are both at most [`CompareOptions::nrmse_threshold`] (default 5 %),
-//! and the largest pitch stays within [`CompareOptions::max_pitch_rad`] (default 10°, where
-//! sin θ ≈ θ errs by 0.5 % and cos θ ≈ 1 by 1.5 %). Each failed condition gives a reason in
-//! words.
+//! The comparison's metrics and the validity verdict.
 
-use crate::engine::{self, nrmse, EngineError, EngineRun, LiftOff};
-use crate::linear::response::{
-    peak_signed, rear_input_onset_s, road_inputs, settle_time_s, simulate, LinearResponse,
-    WheelInputs,
-};
-use crate::output::Table;
-use crate::scene::Scene;
-use crate::vehicle::AxleId;
+use crate::engine::{EngineRun, LiftOff};
+use crate::linear::response::LinearResponse;
+use crate::series::{argmax_abs, nrmse, peak_signed, settle_time_s};
+
 use serde::Serialize;
 
 /// Thresholds of the verdict.
@@ -75,12 +50,6 @@ impl ModelSummary {
             settle_time_s: settle_time_s(t_s, heave_m, pitch_rad, from_s),
         }
     }
-}
-
-fn argmax_abs(x: &[f64]) -> usize {
-    (0..x.len())
-        .max_by(|&a, &b| x[a].abs().total_cmp(&x[b].abs()).then(b.cmp(&a)))
-        .unwrap_or(0)
 }
 
 /// The metrics of a comparison.
@@ -145,59 +114,13 @@ impl From<&LiftOff> for LiftOffJson {
     }
 }
 
-/// Both models on one scene, aligned sample by sample.
-#[derive(Debug, Clone)]
-pub struct Comparison {
-    /// The engine run.
-    pub engine: EngineRun,
-    /// Wheel-centre inputs of the envelope prediction.
-    pub envelope_inputs: WheelInputs,
-    /// The linear model driven by the road's envelope.
-    pub linear: LinearResponse,
-    /// The linear model driven by the engine's measured wheel-centre paths.
-    pub linear_measured: LinearResponse,
-    /// Metrics and verdict.
-    pub metrics: Metrics,
-}
-
-/// Runs both models on `scene` and compares them.
-pub fn compare(scene: &Scene, options: &CompareOptions) -> Result<Comparison, EngineError> {
-    let engine = engine::run(scene)?;
-    Ok(compare_run(scene, engine, options))
-}
-
-/// Compares a finished engine run of `scene` with the linear model (for callers that ran
-/// the engine themselves, such as a recording observer).
-pub fn compare_run(scene: &Scene, engine: EngineRun, options: &CompareOptions) -> Comparison {
-    let dt = scene.run.timestep_s;
-    let envelope_inputs = road_inputs(scene);
-    let linear = simulate(&scene.vehicle, &envelope_inputs, &scene.initial, dt)
-        .expect("a validated scene gives finite inputs of one length");
-    let measured = WheelInputs::from_heights(
-        dt,
-        engine.wheel(AxleId::Front).rise_m.clone(),
-        engine.wheel(AxleId::Rear).rise_m.clone(),
-    );
-    let linear_measured = simulate(&scene.vehicle, &measured, &scene.initial, dt)
-        .expect("the engine's samples are finite (it stops on divergence)");
-    let metrics = metrics(scene, &engine, &linear, &linear_measured, options);
-    Comparison {
-        engine,
-        envelope_inputs,
-        linear,
-        linear_measured,
-        metrics,
-    }
-}
-
-fn metrics(
-    scene: &Scene,
+pub(super) fn metrics(
+    from_s: f64,
     engine: &EngineRun,
     linear: &LinearResponse,
     measured: &LinearResponse,
     options: &CompareOptions,
 ) -> Metrics {
-    let from_s = rear_input_onset_s(scene);
     let t = &engine.t_s;
     let e = ModelSummary::new(t, &engine.heave_m, &engine.pitch_rad, from_s);
     let l = ModelSummary::new(&linear.t_s, &linear.heave_m, &linear.pitch_rad, from_s);
@@ -262,63 +185,5 @@ fn metrics(
         small_angle_error,
         linear_valid: reasons.is_empty(),
         reasons,
-    }
-}
-
-/// Time intervals in which `y` is non-zero (beyond `tolerance`), as (start, end) pairs, s.
-pub fn active_intervals(t_s: &[f64], y: &[f64], tolerance: f64) -> Vec<(f64, f64)> {
-    let mut out = Vec::new();
-    let mut start = None;
-    for (k, (&t, &v)) in t_s.iter().zip(y).enumerate() {
-        match (v.abs() > tolerance, start) {
-            (true, None) => start = Some(t_s[k.saturating_sub(1)]),
-            (false, Some(s)) => {
-                out.push((s, t));
-                start = None;
-            }
-            _ => {}
-        }
-    }
-    if let (Some(s), Some(&end)) = (start, t_s.last()) {
-        out.push((s, end));
-    }
-    out
-}
-
-impl Comparison {
-    /// When each wheel is over an obstacle (its envelope input is non-zero), s.
-    pub fn obstacle_contacts(&self) -> [Vec<(f64, f64)>; 2] {
-        let i = &self.envelope_inputs;
-        [
-            active_intervals(&i.t_s, &i.front_m, 1e-9),
-            active_intervals(&i.t_s, &i.rear_m, 1e-9),
-        ]
-    }
-
-    /// The aligned series as a table (units in the names), for CSV.
-    pub fn to_table(&self) -> Table {
-        let e = &self.engine;
-        let mut t = Table::default();
-        t.push("t_s", e.t_s.clone());
-        t.push("engine_heave_m", e.heave_m.clone());
-        t.push("linear_heave_m", self.linear.heave_m.clone());
-        t.push(
-            "linear_measured_heave_m",
-            self.linear_measured.heave_m.clone(),
-        );
-        t.push("engine_pitch_rad", e.pitch_rad.clone());
-        t.push("linear_pitch_rad", self.linear.pitch_rad.clone());
-        t.push(
-            "linear_measured_pitch_rad",
-            self.linear_measured.pitch_rad.clone(),
-        );
-        t.push("front_envelope_m", self.envelope_inputs.front_m.clone());
-        t.push("rear_envelope_m", self.envelope_inputs.rear_m.clone());
-        for axle in AxleId::BOTH {
-            let w = e.wheel(axle);
-            t.push(format!("{}_rise_m", axle.name()), w.rise_m.clone());
-            t.push(format!("{}_contact", axle.name()), w.contact.clone());
-        }
-        t
     }
 }

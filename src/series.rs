@@ -1,0 +1,128 @@
+//! Metrics of sampled time series, the one definition of each that both models and the
+//! comparison use: peaks, band exits, settling, NRMSE, active intervals.
+//!
+//! Every function takes plain slices (times in s, values in their own unit) and imports
+//! nothing else of the crate.
+
+/// The value of largest magnitude, signed (0 for an empty slice).
+pub fn peak_signed(values: &[f64]) -> f64 {
+    values
+        .iter()
+        .copied()
+        .fold(0.0, |best, v| if v.abs() > best.abs() { v } else { best })
+}
+
+/// Largest absolute value of a series (0 for an empty one).
+pub fn peak_abs(values: &[f64]) -> f64 {
+    values.iter().fold(0.0_f64, |m, v| m.max(v.abs()))
+}
+
+/// Index of the value of largest magnitude, the first of equal ones (0 for an empty slice).
+pub fn argmax_abs(values: &[f64]) -> usize {
+    (0..values.len())
+        .max_by(|&a, &b| values[a].abs().total_cmp(&values[b].abs()).then(b.cmp(&a)))
+        .unwrap_or(0)
+}
+
+/// The time at which `values` last leave the band |v| ≤ `band`·max|v|, interpolated
+/// linearly between the samples either side, s. `Some(t[0])` if they never leave it, `None`
+/// if they are still outside it at the last sample.
+pub fn band_exit_s(t_s: &[f64], values: &[f64], band: f64) -> Option<f64> {
+    let n = t_s.len().min(values.len());
+    let limit = band * peak_signed(&values[..n]).abs();
+    let last_out = (0..n).rev().find(|&k| values[k].abs() > limit);
+    match last_out {
+        None => t_s.first().copied(),
+        Some(k) if k + 1 >= n => None,
+        Some(k) => {
+            let a = values[k].abs() - limit;
+            let b = values[k + 1].abs() - limit;
+            Some(t_s[k] + (t_s[k + 1] - t_s[k]) * a / (a - b))
+        }
+    }
+}
+
+/// Share of the peak magnitude within which a settled series stays.
+pub const SETTLE_BAND: f64 = 0.02;
+
+/// Settling time, s: the time from `from_s` until heave and pitch both stay within
+/// [`SETTLE_BAND`] of their peak magnitudes (peaks over the whole series); the last exit from
+/// each band is interpolated between samples. 0 if both are already settled at `from_s`;
+/// `None` if either is still outside its band at the end of the series.
+pub fn settle_time_s(t_s: &[f64], heave_m: &[f64], pitch_rad: &[f64], from_s: f64) -> Option<f64> {
+    let heave = band_exit_s(t_s, heave_m, SETTLE_BAND)?;
+    let pitch = band_exit_s(t_s, pitch_rad, SETTLE_BAND)?;
+    Some((heave.max(pitch) - from_s).max(0.0))
+}
+
+/// Normalized RMS error: RMS(`x` − `reference`) / (max − min of `reference`), over the
+/// common length. NaN when the reference is constant or empty.
+pub fn nrmse(x: &[f64], reference: &[f64]) -> f64 {
+    let n = x.len().min(reference.len());
+    if n == 0 {
+        return f64::NAN;
+    }
+    let sq: f64 = (0..n).map(|i| (x[i] - reference[i]).powi(2)).sum();
+    let (lo, hi) = reference[..n]
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+            (lo.min(v), hi.max(v))
+        });
+    (sq / n as f64).sqrt() / (hi - lo)
+}
+
+/// When a sampled input first departs from rest: the time of the last sample with
+/// |y| ≤ `tolerance` before the first one above it, s. `None` if it never departs.
+pub fn input_onset_s(t_s: &[f64], y: &[f64], tolerance: f64) -> Option<f64> {
+    let first = y.iter().position(|v| v.abs() > tolerance)?;
+    Some(t_s[first.saturating_sub(1)])
+}
+
+/// Time intervals in which `y` is non-zero (beyond `tolerance`), as (start, end) pairs, s.
+/// An interval starts at the last sample at rest before it.
+pub fn active_intervals(t_s: &[f64], y: &[f64], tolerance: f64) -> Vec<(f64, f64)> {
+    let mut out = Vec::new();
+    let mut start = None;
+    for (k, (&t, &v)) in t_s.iter().zip(y).enumerate() {
+        match (v.abs() > tolerance, start) {
+            (true, None) => start = Some(t_s[k.saturating_sub(1)]),
+            (false, Some(s)) => {
+                out.push((s, t));
+                start = None;
+            }
+            _ => {}
+        }
+    }
+    if let (Some(s), Some(&end)) = (start, t_s.last()) {
+        out.push((s, end));
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn nrmse_of_offset() {
+        let r = [0.0, 1.0, 0.0, -1.0];
+        let x = [0.1, 1.1, 0.1, -0.9];
+        assert!((nrmse(&x, &r) - 0.05).abs() < 1e-12);
+    }
+
+    #[test]
+    fn peaks_keep_their_sign_and_first_index() {
+        assert_eq!(peak_signed(&[0.1, -0.3, 0.3]), -0.3);
+        assert_eq!(peak_abs(&[0.1, -0.3, 0.2]), 0.3);
+        assert_eq!(argmax_abs(&[0.1, -0.3, 0.3]), 1);
+        assert_eq!(peak_signed(&[]), 0.0);
+    }
+
+    #[test]
+    fn intervals_start_at_the_last_rest_sample() {
+        let t = [0.0, 1.0, 2.0, 3.0, 4.0];
+        let y = [0.0, 0.0, 1.0, 0.0, 2.0];
+        assert_eq!(active_intervals(&t, &y, 1e-9), vec![(1.0, 3.0), (3.0, 4.0)]);
+        assert_eq!(input_onset_s(&t, &y, 1e-9), Some(1.0));
+    }
+}
