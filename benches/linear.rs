@@ -32,37 +32,37 @@ fn paper() -> Scene {
 
 fn bench(c: &mut Criterion) {
     let scene = paper();
-    assert_eq!(scene.run.steps(), 4000);
+    assert_eq!(scene.run().steps(), 4000);
     let inputs = road_inputs(&scene).expect("the paper scene has a road");
     let mut g = c.benchmark_group("linear_paper_pulse_4000_steps");
     g.bench_function("simulate", |b| {
         b.iter(|| {
             simulate(
-                black_box(&scene.vehicle),
+                black_box(scene.vehicle()),
                 black_box(&inputs),
-                &scene.initial,
-                scene.run.timestep_s,
+                scene.initial(),
+                scene.run().timestep_s,
             )
             .expect("valid inputs")
         })
     });
     g.bench_function("discretize", |b| {
-        b.iter(|| Discretization::new(black_box(&scene.vehicle), black_box(0.001)))
+        b.iter(|| Discretization::new(black_box(scene.vehicle()), black_box(0.001)))
     });
     let mut reused = LinearResponse::default();
     g.bench_function("simulate_into_reused", |b| {
         b.iter(|| {
             simulate_into(
-                black_box(&scene.vehicle),
+                black_box(scene.vehicle()),
                 black_box(&inputs),
-                &scene.initial,
-                scene.run.timestep_s,
+                scene.initial(),
+                scene.run().timestep_s,
                 &mut reused,
             )
             .expect("valid inputs")
         })
     });
-    let d = Discretization::new(&scene.vehicle, scene.run.timestep_s);
+    let d = Discretization::new(scene.vehicle(), scene.run().timestep_s);
     g.bench_function("recurrence_only", |b| {
         b.iter(|| {
             let (uf, ur) = (black_box(&inputs.front_m), black_box(&inputs.rear_m));

@@ -16,7 +16,7 @@
 use criterion::Criterion;
 use halfcar::engine::Simulation;
 use halfcar::record::{RecordOptions, Recorder};
-use halfcar::scene::Scene;
+use halfcar::scene::{Scene, SceneDocument};
 use std::io::Cursor;
 use std::time::{Duration, Instant};
 
@@ -79,7 +79,7 @@ fn recording(c: &mut Criterion, scene: &Scene) {
 /// Interleaved whole runs of the three variants; prints µs/step, ratios and bytes/s.
 fn ratio_report(scene: &Scene) {
     const ROUNDS: usize = 10;
-    let steps = scene.run.steps() as u64;
+    let steps = scene.run().steps() as u64;
     let variants = [None, Some(100.0), Some(1000.0)];
     let mut best = [Duration::MAX; 3];
     let mut bytes = [0u64; 3];
@@ -103,18 +103,24 @@ fn ratio_report(scene: &Scene) {
             "  {name} {r:8.3} µs/step  ratio {:.3}  (+{:.3} µs/step)  {:.0} bytes/s of simulation",
             r / bare,
             r - bare,
-            bytes[i] as f64 / scene.run.duration_s
+            bytes[i] as f64 / scene.run().duration_s
         );
     }
 }
 
 /// A long streaming recording (see the module docs); returns the file size, bytes.
 fn long_recording(duration_s: f64) -> u64 {
-    let mut scene = log_scene();
-    scene.run.duration_s = duration_s;
+    let mut values = vec![("run.duration_s", duration_s)];
     if let Some(kmh) = std::env::var_os("HALFCAR_RECORD_RSS_KMH") {
-        scene.run.speed_kmh = kmh.to_string_lossy().parse().expect("km/h");
+        values.push((
+            "run.speed_kmh",
+            kmh.to_string_lossy().parse().expect("km/h"),
+        ));
     }
+    let scene = SceneDocument::load(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/baja-log.toml"))
+        .expect("scenes/baja-log.toml loads")
+        .edited(&values)
+        .expect("the long recording's scene is valid");
     let target = std::env::temp_dir().join(format!("halfcar-rss-{}.mcap", std::process::id()));
     let mut rec = halfcar::record::RecordFile::create(&target, &scene, &RecordOptions::default())
         .expect("the recording starts");
@@ -127,7 +133,7 @@ fn long_recording(duration_s: f64) -> u64 {
     let bytes = std::fs::metadata(&target).map_or(0, |m| m.len());
     println!(
         "{duration_s} s at {} s steps: {} samples, {} messages, {} chunks, {bytes} bytes ({:.0} bytes/s)",
-        scene.run.timestep_s,
+        scene.run().timestep_s,
         stats.samples,
         stats.messages,
         stats.chunks,

@@ -23,23 +23,29 @@
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use halfcar::engine::{motor_damping, Simulation};
-use halfcar::scene::{Obstacle, Scene};
+use halfcar::scene::spec::{ObstacleSpec, RunSpec};
+use halfcar::scene::{Scene, SceneDocument};
 use halfcar::vehicle::{AxleId, GRAVITY_M_S2};
 use rapier3d::prelude::*;
 use std::time::{Duration, Instant};
 
+const BASE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/baja-log.toml");
+
 fn base_scene() -> Scene {
-    Scene::load(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/baja-log.toml"))
-        .expect("scenes/baja-log.toml loads")
+    Scene::load(BASE).expect("scenes/baja-log.toml loads")
 }
 
 /// The four roads of the per-scene bench, 3 s at 20 km/h, 1 ms step.
 fn scenes() -> Vec<(&'static str, Scene)> {
     let base = base_scene();
-    let with = |obstacles: Vec<Obstacle>| {
-        let mut s = base.clone();
-        s.obstacles = obstacles;
-        s
+    let run = RunSpec {
+        speed_kmh: base.run().speed_kmh,
+        duration_s: base.run().duration_s,
+        timestep_s: base.run().timestep_s,
+    };
+    let with = |obstacles: Vec<ObstacleSpec>| {
+        base.on_road(base.name(), run.clone(), obstacles)
+            .expect("the bench roads are valid")
     };
     // 12 haversine bumps of varied height and length, back to back: a rough road of
     // heightfield colliders.
@@ -48,11 +54,7 @@ fn scenes() -> Vec<(&'static str, Scene)> {
     for k in 0..12 {
         let length_m = 0.4 + 0.15 * ((k * 7) % 5) as f64;
         let height_m = 0.01 + 0.01 * ((k * 3) % 4) as f64;
-        bumps.push(Obstacle::Bump {
-            at_m,
-            height_m,
-            length_m,
-        });
+        bumps.push(ObstacleSpec::bump(at_m, height_m, length_m));
         at_m += length_m;
     }
     vec![
@@ -60,11 +62,12 @@ fn scenes() -> Vec<(&'static str, Scene)> {
         ("log_40cm", base.clone()),
         (
             "washboard_40_waves",
-            with(vec![Obstacle::Washboard {
-                at_m: 1.0,
-                amplitude_m: 0.01,
-                wavelength_m: 0.4,
-                count: 40,
+            with(vec![ObstacleSpec {
+                at_m: Some(1.0),
+                amplitude_m: Some(0.01),
+                wavelength_m: Some(0.4),
+                count: Some(40),
+                ..ObstacleSpec::new("washboard")
             }]),
         ),
         ("heightfield_bumps_12", with(bumps)),
@@ -110,13 +113,13 @@ const RUN_STEPS: u64 = 3000;
 /// step, solver iterations and contact softness) in lanes `LANE_M` apart, over one ground
 /// and one 40 cm log 2 m ahead, shared by every lane.
 fn many_car_world(scene: &Scene, cars: usize) -> PhysicsWorld {
-    let v = &scene.vehicle;
-    let e = &scene.engine;
-    let speed = scene.run.speed_m_s() as f32;
+    let v = &scene.vehicle();
+    let e = &scene.engine();
+    let speed = scene.run().speed_m_s() as f32;
     let mut world = PhysicsWorld::new();
     world.gravity = Vector::new(0.0, -(GRAVITY_M_S2 as f32), 0.0);
     let ip = &mut world.integration_parameters;
-    ip.dt = scene.run.timestep_s as f32;
+    ip.dt = scene.run().timestep_s as f32;
     ip.num_solver_iterations = e.solver_iterations;
     ip.max_ccd_substeps = 0;
     let hz = e.contact_natural_frequency_hz as f32;
@@ -139,7 +142,7 @@ fn many_car_world(scene: &Scene, cars: usize) -> PhysicsWorld {
             .build(),
         None,
     );
-    let substep = scene.run.timestep_s / e.solver_iterations as f64;
+    let substep = scene.run().timestep_s / e.solver_iterations as f64;
     let cg = v.cg_height_m as f32;
     let chassis_x = -v.front.cg_distance_m as f32;
     let j0 = v.pitch_inertia_kg_m2 as f32;
@@ -272,11 +275,12 @@ fn engine_cars_per_world(c: &mut Criterion) {
     let mut group = c.benchmark_group("engine_cars");
     group.sample_size(10);
     for cars in [1usize, 4, 8, 16, 32] {
+        let doc = SceneDocument::load(BASE).expect("scenes/baja-log.toml loads");
         let scenes: Vec<Scene> = (0..cars)
             .map(|i| {
-                let mut s = base_scene();
-                s.run.speed_kmh = 5.0 + 15.0 * i as f64 / cars.max(2) as f64;
-                s
+                let kmh = 5.0 + 15.0 * i as f64 / cars.max(2) as f64;
+                doc.edited(&[("run.speed_kmh", kmh)])
+                    .expect("speeds from 5 to 20 km/h are valid")
             })
             .collect();
         group.throughput(Throughput::Elements(cars as u64));

@@ -6,12 +6,17 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use halfcar::engine::Simulation;
-use halfcar::scene::{Scene, WheelShape};
+use halfcar::scene::{Scene, SceneDocument};
 use std::time::{Duration, Instant};
 
-fn log_scene() -> Scene {
-    Scene::load(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/baja-log.toml"))
+const LOG: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/baja-log.toml");
+
+/// The log scene with `[engine]` values set.
+fn log_scene(values: &[(&str, f64)]) -> Scene {
+    SceneDocument::load(LOG)
         .expect("scenes/baja-log.toml loads")
+        .edited(values)
+        .expect("the bench settings are valid")
 }
 
 /// Times `iters` steps of fresh simulations of `scene`.
@@ -34,8 +39,7 @@ fn time_steps(scene: &Scene, iters: u64) -> Duration {
 fn solver_iterations(c: &mut Criterion) {
     let mut group = c.benchmark_group("log_step");
     for iterations in [1, 2, 4, 8] {
-        let mut scene = log_scene();
-        scene.engine.solver_iterations = iterations;
+        let scene = log_scene(&[("engine.solver_iterations", iterations as f64)]);
         group.bench_function(format!("iterations_{iterations}"), |b| {
             b.iter_custom(|iters| time_steps(&scene, iters))
         });
@@ -50,9 +54,10 @@ fn solver_iterations(c: &mut Criterion) {
 fn settings(c: &mut Criterion) {
     let mut group = c.benchmark_group("log_step_settings");
     for (name, iterations, stabilization) in [("default_4_1", 4, 1), ("fast_1_1", 1, 1)] {
-        let mut scene = log_scene();
-        scene.engine.solver_iterations = iterations;
-        scene.engine.stabilization_iterations = stabilization;
+        let scene = log_scene(&[
+            ("engine.solver_iterations", iterations as f64),
+            ("engine.stabilization_iterations", stabilization as f64),
+        ]);
         group.bench_function(name, |b| b.iter_custom(|iters| time_steps(&scene, iters)));
     }
     group.finish();
@@ -60,13 +65,10 @@ fn settings(c: &mut Criterion) {
 
 fn wheel_shapes(c: &mut Criterion) {
     let mut group = c.benchmark_group("log_step_wheel");
-    for (name, shape) in [
-        ("ball", WheelShape::Ball),
-        ("cylinder", WheelShape::Cylinder),
-    ] {
-        let mut scene = log_scene();
-        scene.engine.wheel_shape = shape;
-        scene.engine.solver_iterations = 1;
+    for name in ["ball", "cylinder"] {
+        let text = std::fs::read_to_string(LOG).expect("scenes/baja-log.toml reads")
+            + &format!("\n[engine]\nwheel_shape = \"{name}\"\nsolver_iterations = 1\n");
+        let scene = Scene::from_toml_str(&text, LOG.as_ref()).expect("the bench scene is valid");
         group.bench_function(format!("{name}_1_iteration"), |b| {
             b.iter_custom(|iters| time_steps(&scene, iters))
         });

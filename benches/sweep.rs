@@ -9,6 +9,7 @@
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use halfcar::compare::CompareOptions;
+use halfcar::scene::SceneDocument;
 use halfcar::sweep::{Axis, Sweep};
 use rayon::prelude::*;
 use std::path::Path;
@@ -21,7 +22,8 @@ fn sweep() -> Sweep {
         .replace("duration_s = 3.0", "duration_s = 1.0")
         .replace("at_m = 2.0", "at_m = 0.5");
     let axes = vec![Axis::parse("run.speed_kmh=5:20.75:0.25").expect("a valid axis")];
-    Sweep::new(&text, path, axes).expect("every point is valid")
+    let doc = SceneDocument::from_toml_str(text, path).expect("the bench scene is valid");
+    Sweep::new(doc, axes).expect("every point is valid")
 }
 
 /// A rayon pool of `threads` threads.

@@ -24,6 +24,7 @@
 //! is exact. The sample rate must exceed 4·f₂ = 400 Hz, or the 100 Hz band limit would sit too
 //! near the Nyquist frequency to mean anything ([`ComfortError::SampleRate`]).
 
+use nalgebra::Complex;
 use std::f64::consts::TAU;
 
 /// f₁, Hz: band-limiting high-pass corner.
@@ -67,26 +68,6 @@ pub enum ComfortError {
     BadSignal,
 }
 
-/// A complex number as (re, im); the weighting needs nothing more.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct C(f64, f64);
-
-impl C {
-    fn mul(self, o: C) -> C {
-        C(self.0 * o.0 - self.1 * o.1, self.0 * o.1 + self.1 * o.0)
-    }
-    fn div(self, o: C) -> C {
-        let d = o.0 * o.0 + o.1 * o.1;
-        C(
-            (self.0 * o.0 + self.1 * o.1) / d,
-            (self.1 * o.0 - self.0 * o.1) / d,
-        )
-    }
-    fn abs(self) -> f64 {
-        self.0.hypot(self.1)
-    }
-}
-
 /// A second-order analogue section (b₂ s² + b₁ s + b₀) / (a₂ s² + a₁ s + a₀), with the
 /// frequency at which it is prewarped.
 #[derive(Debug, Clone, Copy)]
@@ -97,10 +78,15 @@ struct Analog {
 }
 
 impl Analog {
-    fn eval(&self, s: C) -> C {
-        let s2 = s.mul(s);
-        let poly = |c: &[f64; 3]| C(c[2] * s2.0 + c[1] * s.0 + c[0], c[2] * s2.1 + c[1] * s.1);
-        poly(&self.b).div(poly(&self.a))
+    fn eval(&self, s: Complex<f64>) -> Complex<f64> {
+        let s2 = s * s;
+        let poly = |c: &[f64; 3]| {
+            Complex::new(
+                c[2] * s2.re + c[1] * s.re + c[0],
+                c[2] * s2.im + c[1] * s.im,
+            )
+        };
+        poly(&self.b) / poly(&self.a)
     }
 }
 
@@ -135,11 +121,11 @@ fn stages() -> [Analog; 4] {
 
 /// |W_k(f)|, the analogue weighting factor at `frequency_hz` (dimensionless).
 pub fn wk_gain(frequency_hz: f64) -> f64 {
-    let s = C(0.0, TAU * frequency_hz);
+    let s = Complex::new(0.0, TAU * frequency_hz);
     stages()
         .iter()
-        .fold(C(1.0, 0.0), |acc, st| acc.mul(st.eval(s)))
-        .abs()
+        .fold(Complex::new(1.0, 0.0), |acc, st| acc * st.eval(s))
+        .norm()
 }
 
 /// One digital biquad, direct form II transposed.

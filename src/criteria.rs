@@ -26,7 +26,8 @@ pub struct Criterion {
 }
 
 impl Criterion {
-    fn new(
+    /// A check of `value` against [`min`, `max`]; a value that is not finite fails.
+    pub(crate) fn new(
         name: impl Into<String>,
         value: f64,
         min: Option<f64>,
@@ -34,7 +35,8 @@ impl Criterion {
         unit: &'static str,
         source: &str,
     ) -> Criterion {
-        let pass = min.is_none_or(|m| value >= m) && max.is_none_or(|m| value <= m);
+        let pass =
+            value.is_finite() && min.is_none_or(|m| value >= m) && max.is_none_or(|m| value <= m);
         Criterion {
             name: name.into(),
             value,

@@ -46,6 +46,7 @@ pub mod report;
 pub mod road;
 pub mod scene;
 pub mod series;
+mod suggest;
 pub mod sweep;
 pub mod vehicle;
 

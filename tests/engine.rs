@@ -5,6 +5,7 @@
 
 use halfcar::engine::{self, EngineError, EngineRun, Simulation};
 use halfcar::linear::{modes, Matrices};
+use halfcar::scene::spec::{ObstacleSpec, RunSpec};
 use halfcar::series::nrmse;
 use halfcar::vehicle::{AxleId, GRAVITY_M_S2};
 use halfcar::Scene;
@@ -56,8 +57,8 @@ fn free_scene(damping: (&str, &str), extra_vehicle: &str, duration_s: f64, engin
 
 /// The linear model's free response x(t) = exp(A t) x0 at the engine's sample times.
 fn linear_free(scene: &Scene, t: &[f64]) -> (Vec<f64>, Vec<f64>) {
-    let a = Matrices::new(&scene.vehicle).state_matrix();
-    let i = scene.initial;
+    let a = Matrices::new(scene.vehicle()).state_matrix();
+    let i = scene.initial();
     let x0 = Vector4::new(
         i.heave_m,
         i.pitch_rad,
@@ -176,7 +177,7 @@ fn static_equilibrium_matches_axle_loads() {
         "",
         &format!("[run]\nspeed_kmh = 0.0\nduration_s = 2.0\ntimestep_s = 0.001\n{STIFF}"),
     );
-    let v = s.vehicle;
+    let v = s.vehicle();
     let run = engine::run(&s).unwrap();
     let last = run.steps;
     let rel = |got: f64, want: f64| ((got - want) / want).abs();
@@ -233,12 +234,12 @@ fn default_contacts_sink_the_wheels_as_predicted() {
         "",
         "[run]\nspeed_kmh = 0.0\nduration_s = 2.0\ntimestep_s = 0.001",
     );
-    let v = s.vehicle;
+    let v = s.vehicle();
     let run = engine::run(&s).unwrap();
     for axle in AxleId::BOTH {
         let a = v.axle(axle);
         let load = v.static_load_n(axle) + a.wheel_mass_kg * GRAVITY_M_S2;
-        let omega = std::f64::consts::TAU * 2.0 * s.engine.contact_natural_frequency_hz;
+        let omega = std::f64::consts::TAU * 2.0 * s.engine().contact_natural_frequency_hz;
         let predicted = load / (a.wheel_mass_kg * omega * omega);
         let sink = -run.wheel(axle).rise_m[run.steps];
         assert!(
@@ -285,9 +286,9 @@ fn hub_below_cg_adds_geometric_pitch_stiffness() {
     let (heave, pitch, run) = free_nrmse(&s);
     eprintln!("hub 0.3 m below CG: NRMSE heave {heave:.5}, pitch {pitch:.5}");
     assert!(pitch > 0.002 && pitch < 0.01, "pitch NRMSE {pitch}");
-    let v = s.vehicle;
+    let v = s.vehicle();
     let h = v.cg_height_m - v.front.wheel_radius_m;
-    let mut m = Matrices::new(&v);
+    let mut m = Matrices::new(v);
     m.stiffness[(1, 1)] -= h * v.mass_kg * GRAVITY_M_S2;
     // The rolling wheels (mass m, spin inertia m r²/2) at the hub, h below the CG, move
     // by h·θ when the body pitches about its x-held CG: pitch inertia + Σ 1.5 m h².
@@ -321,7 +322,7 @@ fn hub_below_cg_adds_geometric_pitch_stiffness() {
 fn ring_down_frequencies_match_modes() {
     let s = free_scene(UNDAMPED, "", 5.0, STIFF);
     let run = engine::run(&s).unwrap();
-    for (mode, f, err) in ring_down(&run, &s.vehicle) {
+    for (mode, f, err) in ring_down(&run, s.vehicle()) {
         eprintln!(
             "{:?} mode: engine {f:.4} Hz, linear {:.4} Hz ({:+.3} %)",
             mode.kind,
@@ -341,7 +342,7 @@ fn ring_down_frequencies_match_modes() {
 fn undamped_energy_is_conserved() {
     let s = free_scene(UNDAMPED, "", 10.0, STIFF);
     let run = engine::run(&s).unwrap();
-    let worst = energy_drift(&run, &s.vehicle);
+    let worst = energy_drift(&run, s.vehicle());
     eprintln!("undamped 10 s: worst energy drift {:.4} %", 100.0 * worst);
     assert!(worst < 0.02, "energy drift {worst}");
 }
@@ -447,8 +448,8 @@ fn far_down_the_road_the_rig_keeps_to_its_path() {
         "[run]\nspeed_kmh = 100.0\nduration_s = 130.0\ntimestep_s = 0.001\n\
          [engine]\nsolver_iterations = 1",
     );
-    let v = s.run.speed_m_s();
-    let x0 = -s.vehicle.front.cg_distance_m;
+    let v = s.run().speed_m_s();
+    let x0 = -s.vehicle().front.cg_distance_m;
     let mut sim = engine::Simulation::new(&s).unwrap();
     let (mut off_path, mut heaves, mut pitches) = (0.0f64, Vec::new(), Vec::new());
     for _ in 0..sim.steps() {
@@ -573,8 +574,17 @@ fn cars_in_one_world_move_as_they_do_alone() {
 #[test]
 fn one_world_needs_one_timestep() {
     let a = log_scene(20.0, 1.0, "");
-    let mut b = a.clone();
-    b.run.timestep_s = 0.0005;
+    let b = a
+        .on_road(
+            a.name(),
+            RunSpec {
+                speed_kmh: 20.0,
+                duration_s: 1.0,
+                timestep_s: 0.0005,
+            },
+            vec![ObstacleSpec::log(2.0, 0.4)],
+        )
+        .unwrap();
     match engine::run_many(&[a, b]) {
         Err((0, engine::EngineError::SharedWorld { what })) => {
             assert!(what.contains("run.timestep_s"), "{what}")
@@ -627,10 +637,10 @@ fn fast_settings_keep_the_accuracy() {
 
     let s = free_scene(UNDAMPED, "", 10.0, FAST);
     let run = engine::run(&s).unwrap();
-    let worst = energy_drift(&run, &s.vehicle);
+    let worst = energy_drift(&run, s.vehicle());
     eprintln!("fast: undamped energy drift {:.4} %", 100.0 * worst);
     assert!(worst < 0.02, "energy drift {worst}");
-    for (mode, f, err) in ring_down(&run, &s.vehicle) {
+    for (mode, f, err) in ring_down(&run, s.vehicle()) {
         eprintln!(
             "fast: {:?} mode {f:.4} Hz ({:+.3} %)",
             mode.kind,

@@ -9,7 +9,7 @@ use halfcar::linear::response::{
     pulse_at, respond, road_inputs, simulate, LinearResponse, WheelInputs,
 };
 use halfcar::linear::Matrices;
-use halfcar::scene::InitialState;
+use halfcar::scene::{InitialState, SceneDocument};
 use halfcar::series::{input_onset_s, peak_signed, settle_time_s};
 use halfcar::{Scene, Vehicle};
 use nalgebra::{Complex, Matrix4, Vector4};
@@ -31,7 +31,7 @@ fn paper_scene(timestep_s: f64) -> Scene {
 }
 
 fn paper_vehicle() -> Vehicle {
-    paper_scene(0.001).vehicle
+    *paper_scene(0.001).vehicle()
 }
 
 // Reference: benches/peers/reference_pulse.py, scipy solve_ivp DOP853 (adaptive 8th order),
@@ -330,8 +330,8 @@ fn frf_agrees_with_time_response_in_steady_state() {
     // Drive with a sine at 1.5 Hz, rear delayed by L/V, and compare the steady amplitude and
     // phase with the FRF. Exactness budget: FOH of a 1.5 Hz sine at 1 ms, (ωh)²/12 ≈ 7e-6.
     let scene = paper_scene(0.001);
-    let v = scene.vehicle;
-    let delay = v.wheelbase_m() / scene.run.speed_m_s();
+    let v = scene.vehicle();
+    let delay = v.wheelbase_m() / scene.run().speed_m_s();
     let f = 1.5;
     let w = std::f64::consts::TAU * f;
     let dt = 0.001;
@@ -344,8 +344,8 @@ fn frf_agrees_with_time_response_in_steady_state() {
         rear_rate_m_s: t.iter().map(|t| w * (w * (t - delay)).cos()).collect(),
         t_s: t.clone(),
     };
-    let r = simulate(&v, &inputs, &InitialState::default(), dt).unwrap();
-    let h = frf(&v, delay, &[f]).points[0];
+    let r = simulate(v, &inputs, &InitialState::default(), dt).unwrap();
+    let h = frf(v, delay, &[f]).points[0];
     // From 15 s on the transients are gone (decayed by e^{-4.6·15}).
     let mut worst = 0.0f64;
     for (k, &tk) in t.iter().enumerate().skip(15000) {
@@ -368,8 +368,8 @@ fn frf_shows_wheelbase_notches() {
     let f = r.frequencies_hz();
     let pitch = r.pitch_gain_rad_per_m();
     let notches = halfcar::linear::frf::notches_hz(&f, &pitch);
-    let v = scene.vehicle;
-    let base = scene.run.speed_m_s() / v.wheelbase_m(); // 4.15 Hz
+    let v = scene.vehicle();
+    let base = scene.run().speed_m_s() / v.wheelbase_m(); // 4.15 Hz
     assert!(notches.len() >= 5, "{notches:?}");
     for (i, n) in notches.iter().take(5).enumerate() {
         let expected = base * (i + 1) as f64;
@@ -378,7 +378,7 @@ fn frf_shows_wheelbase_notches() {
             "notch {n} vs {expected}"
         );
     }
-    let same_time = frf(&v, 0.0, &f);
+    let same_time = frf(v, 0.0, &f);
     assert!(halfcar::linear::frf::notches_hz(&f, &same_time.pitch_gain_rad_per_m()).is_empty());
 }
 
@@ -414,10 +414,13 @@ fn piecewise_linear_inputs_are_exact_at_any_step() {
 
 #[test]
 fn outputs_are_consistent_with_the_equations_of_motion() {
-    let mut scene = paper_scene(0.001);
-    scene.vehicle.seat_x_m = 0.35;
+    let scene =
+        SceneDocument::from_toml_str(paper_scene_text().to_string(), Path::new("baja-paper.toml"))
+            .unwrap()
+            .edited(&[("vehicle.seat_x_m", 0.35)])
+            .unwrap();
     let r = respond(&scene).unwrap();
-    let v = scene.vehicle;
+    let v = scene.vehicle();
     for k in 0..r.len() {
         // Newton: M ÿ = F_f + F_r, J θ̈ = l_f F_f − l_r F_r.
         let (ff, fr) = (r.front_force_n[k], r.rear_force_n[k]);
@@ -489,8 +492,15 @@ fn simulate_into_reuses_memory_and_gives_the_same_answer() {
     let inputs = road_inputs(&scene).unwrap();
     let fresh = respond(&scene).unwrap();
     let mut reused = respond(&paper_scene(0.002)).unwrap(); // different length and values
-    simulate_into(&scene.vehicle, &inputs, &scene.initial, 0.001, &mut reused).unwrap();
+    simulate_into(
+        scene.vehicle(),
+        &inputs,
+        scene.initial(),
+        0.001,
+        &mut reused,
+    )
+    .unwrap();
     assert_eq!(reused, fresh);
-    assert!(simulate_into(&scene.vehicle, &inputs, &scene.initial, 0.0, &mut reused).is_err());
+    assert!(simulate_into(scene.vehicle(), &inputs, scene.initial(), 0.0, &mut reused).is_err());
     assert!(reused.is_empty());
 }

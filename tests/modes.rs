@@ -43,7 +43,7 @@ fn rel(a: f64, b: f64) -> f64 {
 #[test]
 fn paper_table_1_modes() {
     let scene = Scene::load("scenes/baja-paper.toml").unwrap();
-    let m = modes(&scene.vehicle);
+    let m = modes(scene.vehicle());
     assert_eq!(m[0].kind, ModeKind::Pitch);
     assert_eq!(m[1].kind, ModeKind::Bounce);
     assert!((m[0].frequency_hz - 2.023).abs() < 0.0005, "{m:?}");
@@ -62,7 +62,7 @@ fn paper_table_1_modes() {
 #[test]
 fn damping_ratio_gives_paper_dampers() {
     let scene = Scene::load("scenes/baja-log.toml").unwrap();
-    let v = &scene.vehicle;
+    let v = &scene.vehicle();
     assert!((v.front.damping_ns_per_m - 571.44).abs() < 0.005);
     assert!((v.rear.damping_ns_per_m - 780.70).abs() < 0.005);
     assert!((v.damping_ratio(AxleId::Rear) - 0.4).abs() < 1e-12);

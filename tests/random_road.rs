@@ -166,7 +166,7 @@ seed = 11
 fn a_random_obstacle_reaches_the_linear_model_and_the_engine() {
     let scene = Scene::from_toml_str(SCENE, Path::new("random.toml")).unwrap();
     assert_eq!(
-        scene.obstacles,
+        scene.obstacles(),
         vec![Obstacle::Random {
             at_m: 1.0,
             length_m: 20.0,
@@ -245,9 +245,9 @@ fn a_profile_csv_is_read_relative_to_the_scene_and_becomes_the_road() {
         dx_m,
         heights,
         ..
-    } = &scene.obstacles[0]
+    } = &scene.obstacles()[0]
     else {
-        panic!("{:?}", scene.obstacles[0]);
+        panic!("{:?}", scene.obstacles()[0]);
     };
     assert_eq!(*at_m, 3.0);
     // 0.5 m rows resampled at 0.01 m: every row is a grid point.

@@ -397,7 +397,8 @@ fn metadata_explains_the_recording() {
     let m = &md.metadata;
     assert_eq!(m["scene_toml"], SHORT_LOG);
     assert_eq!(m["halfcar_version"], env!("CARGO_PKG_VERSION"));
-    let e = scene(SHORT_LOG).engine;
+    let s = scene(SHORT_LOG);
+    let e = s.engine();
     assert_eq!(m["solver_iterations"], e.solver_iterations.to_string());
     assert_eq!(m["timestep_s"], "0.001");
     assert_eq!(m["record_hz"], "100");
@@ -619,7 +620,7 @@ fn the_layout_shows_the_recorded_topics_and_fields() {
 fn compare_style_recording_carries_the_real_linear_response() {
     let s = scene(SHORT_LOG);
     let linear = halfcar::linear::response::respond(&s).unwrap();
-    let dt_s = s.run.timestep_s;
+    let dt_s = s.run().timestep_s;
     assert!(LinearPoint::at(&linear, -1.0, dt_s).is_none());
     assert!(LinearPoint::at(&linear, 1e6, dt_s).is_none());
     let mut rec = Recorder::new(Cursor::new(Vec::new()), &s, &options(100.0, SHORT_LOG)).unwrap();

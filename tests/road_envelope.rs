@@ -418,8 +418,8 @@ rear_lag_s = 0.1
         18.0,
     );
     let u = road_inputs(&s).unwrap();
-    let v = s.run.speed_m_s();
-    let wb = s.vehicle.wheelbase_m();
+    let v = s.run().speed_m_s();
+    let wb = s.vehicle().wheelbase_m();
     let shapes = s.geometric_shapes();
     assert_eq!(shapes.len(), 4, "the pulse is not rolled over");
     // Each axle sees the road through its own wheel radius, the rear wheelbase/V later.

@@ -7,7 +7,7 @@
 mod common;
 
 use halfcar::compare::{compare, CompareOptions};
-use halfcar::scene::Scene;
+use halfcar::scene::{Scene, SceneDocument};
 use halfcar::sweep::{Axis, Shard, Sweep, SweepError};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -351,29 +351,27 @@ fn scene_path() -> PathBuf {
 
 #[test]
 fn each_point_is_the_scene_with_its_values_set() {
-    let text = std::fs::read_to_string(scene_path()).unwrap();
     let axes = vec![
         Axis::parse("vehicle.front.damping_ns_per_m=400,600").unwrap(),
         Axis::parse("run.speed_kmh=5:15:5").unwrap(),
     ];
-    let sweep = Sweep::new(&text, &scene_path(), axes).unwrap();
+    let sweep = Sweep::new(SceneDocument::load(scene_path()).unwrap(), axes).unwrap();
     assert_eq!(sweep.len(), 6);
     assert_eq!(sweep.values(4), vec![600.0, 10.0]);
     let scene = sweep.scene(4).unwrap();
     // damping_ratio was dropped for the front axle and kept for the rear.
-    assert_eq!(scene.vehicle.front.damping_ns_per_m, 600.0);
+    assert_eq!(scene.vehicle().front.damping_ns_per_m, 600.0);
     let base = Scene::load(scene_path()).unwrap();
-    assert_eq!(scene.vehicle.rear, base.vehicle.rear);
-    assert_eq!(scene.run.speed_kmh, 10.0);
-    assert_eq!(scene.obstacles, base.obstacles);
+    assert_eq!(scene.vehicle().rear, base.vehicle().rear);
+    assert_eq!(scene.run().speed_kmh, 10.0);
+    assert_eq!(scene.obstacles(), base.obstacles());
 
     // A sweep row is the same comparison as `compare` run on that scene by hand.
     let text = SHORT_LOG
         .replace("speed_kmh = 20.0", "speed_kmh = 1.0")
         .replace("duration_s = 1.0", "duration_s = 0.6");
     let sweep = Sweep::new(
-        &text,
-        Path::new("short.toml"),
+        SceneDocument::from_toml_str(text, Path::new("short.toml")).unwrap(),
         vec![Axis::parse("run.speed_kmh=15").unwrap()],
     )
     .unwrap();
@@ -385,15 +383,13 @@ fn each_point_is_the_scene_with_its_values_set() {
         row.metric("max_lift_off_gap_m"),
         Some(by_hand.metrics.max_lift_off_gap_m)
     );
-    assert_eq!(sweep.scene(0).unwrap().run.speed_kmh, 15.0);
+    assert_eq!(sweep.scene(0).unwrap().run().speed_kmh, 15.0);
 }
 
 #[test]
 fn library_errors_name_the_point() {
-    let text = std::fs::read_to_string(scene_path()).unwrap();
     let e = Sweep::new(
-        &text,
-        &scene_path(),
+        SceneDocument::load(scene_path()).unwrap(),
         vec![
             Axis::parse("run.speed_kmh=10,20").unwrap(),
             Axis::parse("run.timestep_s=0.001,0").unwrap(),

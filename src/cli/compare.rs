@@ -8,6 +8,7 @@ use halfcar::engine;
 use halfcar::linear::response::respond;
 use halfcar::plot;
 use halfcar::record::{LinearPoint, RecordFile, RecordOptions};
+use halfcar::scene::SceneDocument;
 use halfcar::Scene;
 use serde_json::json;
 use std::path::PathBuf;
@@ -80,23 +81,24 @@ pub fn run(args: Args) -> Result<()> {
     if let Some(p) = &args.plot {
         plot::format_of(p).map_err(|e| UsageError(e.to_string()))?;
     }
-    let scene = Scene::load(&args.scene)?;
+    let doc = SceneDocument::load(&args.scene)?;
+    let scene = doc.scene();
     let c = match &args.record {
-        None => compare(&scene, &options)?,
+        None => compare(scene, &options)?,
         Some(path) => {
             let record_options = RecordOptions {
                 rate_hz: args.record_hz,
-                scene_text: std::fs::read_to_string(&args.scene).ok(),
+                scene_text: Some(doc.text().to_string()),
                 command: "compare".into(),
             };
-            let linear = respond(&scene).context("linear time response")?;
-            let dt = scene.run.timestep_s;
-            let mut rec = RecordFile::create(path, &scene, &record_options)?;
-            let run = engine::run_observed(&scene, &mut |s| {
+            let linear = respond(scene).context("linear time response")?;
+            let dt = scene.run().timestep_s;
+            let mut rec = RecordFile::create(path, scene, &record_options)?;
+            let run = engine::run_observed(scene, &mut |s| {
                 rec.observe(s, LinearPoint::at(&linear, s.t_s, dt))
             })?;
             rec.commit()?;
-            compare_run(&scene, run, &options)?
+            compare_run(scene, run, &options)?
         }
     };
     if let Some(path) = &args.csv {
@@ -108,7 +110,7 @@ pub fn run(args: Args) -> Result<()> {
             (1400, 900),
             &CompareFigure {
                 comparison: &c,
-                title: &scene.name,
+                title: scene.name(),
             },
         )
         .with_context(|| format!("plot for {}", args.scene.display()))?;
@@ -116,7 +118,7 @@ pub fn run(args: Args) -> Result<()> {
     if args.json {
         super::print_json(&to_json(&c));
     } else {
-        print_summary(&scene, &c);
+        print_summary(scene, &c);
     }
     Ok(())
 }
@@ -148,7 +150,7 @@ pub fn to_json(c: &Comparison) -> serde_json::Value {
 
 fn print_summary(scene: &Scene, c: &Comparison) {
     let m = &c.metrics;
-    println!("{}\n", scene.name);
+    println!("{}\n", scene.name());
     println!(
         "{:<30} {:>14} {:>14} {:>14}",
         "", "engine", "linear (env.)", "linear (meas.)"

@@ -59,10 +59,10 @@ pub fn run(args: Args) -> Result<()> {
     let inputs_us = round_us(t_inputs.elapsed());
     let t_solve = Instant::now();
     let r = simulate(
-        &scene.vehicle,
+        scene.vehicle(),
         &inputs,
-        &scene.initial,
-        scene.run.timestep_s,
+        scene.initial(),
+        scene.run().timestep_s,
     )
     .context("linear time response")?;
     let solve_us = round_us(t_solve.elapsed());
@@ -81,19 +81,22 @@ pub fn run(args: Args) -> Result<()> {
             "solve_us": solve_us,
             "inputs_us": inputs_us,
             "rear_input_onset_s": onset,
-            "timestep_s": scene.run.timestep_s,
+            "timestep_s": scene.run().timestep_s,
             "peak_seat_acceleration_m_s2": peak_signed(&r.seat_acceleration_m_s2),
             "peak_front_deflection_m": peak_signed(&r.front_deflection_m),
             "peak_rear_deflection_m": peak_signed(&r.rear_deflection_m),
             "peak_front_force_n": peak_signed(&r.front_force_n),
             "peak_rear_force_n": peak_signed(&r.rear_force_n),
             "csv": args.csv.as_ref().map(|p| p.display().to_string()),
-            "scene": scene.name,
+            "scene": scene.name(),
         }));
         return Ok(());
     }
-    println!("{}\n", scene.name);
-    println!("steps                {steps} at {} s", scene.run.timestep_s);
+    println!("{}\n", scene.name());
+    println!(
+        "steps                {steps} at {} s",
+        scene.run().timestep_s
+    );
     println!("peak heave           {:+.6} m", r.peak_heave_m());
     println!("peak pitch           {:+.6} rad", r.peak_pitch_rad());
     println!(
@@ -158,11 +161,11 @@ pub fn run_frf(args: FrfArgs) -> Result<()> {
             "pitch_notches_hz": pitch_notches,
             "solve_us": solve_us,
             "csv": args.csv.as_ref().map(|p| p.display().to_string()),
-            "scene": scene.name,
+            "scene": scene.name(),
         }));
         return Ok(());
     }
-    println!("{}\n", scene.name);
+    println!("{}\n", scene.name());
     println!(
         "{} points, {}–{} Hz, wheelbase delay {:.4} s",
         f.len(),

@@ -18,7 +18,7 @@ pub struct Args {
 
 pub fn run(args: Args) -> Result<()> {
     let scene = Scene::load(&args.scene)?;
-    let v = &scene.vehicle;
+    let v = &scene.vehicle();
     let modes = modes(v);
     let criteria = criteria::evaluate(v, &modes);
     let axle = |id: AxleId| {
@@ -38,11 +38,11 @@ pub fn run(args: Args) -> Result<()> {
             "modes": modes,
             "axles": {"front": axle(AxleId::Front), "rear": axle(AxleId::Rear)},
             "criteria": criteria,
-            "scene": scene.name,
+            "scene": scene.name(),
         }));
         return Ok(());
     }
-    println!("{}\n", scene.name);
+    println!("{}\n", scene.name());
     println!(
         "{:<7} {:>9} {:>12} {:>9} {:>11} {:>16}",
         "mode", "f_n (Hz)", "f_damped (Hz)", "zeta", "Y/Θ (m)", "centre x (m)"

@@ -3,7 +3,7 @@
 
 use super::print_json;
 use halfcar::engine::{self, EngineRun};
-use halfcar::Scene;
+use halfcar::scene::SceneDocument;
 use serde_json::{json, Value};
 use std::path::PathBuf;
 
@@ -65,15 +65,16 @@ pub fn summary(run: &EngineRun) -> Value {
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let scene = Scene::load(&args.scene)?;
+    let doc = SceneDocument::load(&args.scene)?;
+    let scene = doc.scene();
     let run = match &args.record {
         Some(path) => {
             let options = halfcar::record::RecordOptions {
                 rate_hz: args.record_hz,
-                scene_text: std::fs::read_to_string(&args.scene).ok(),
+                scene_text: Some(doc.text().to_string()),
                 command: "run".into(),
             };
-            let mut rec = halfcar::record::RecordFile::create(path, &scene, &options)?;
+            let mut rec = halfcar::record::RecordFile::create(path, scene, &options)?;
             // A recording streams every sample to disk; keep in memory only what the summary
             // needs unless the CSV wants every column (memory stays ~6 columns × samples).
             let columns = if args.csv.is_some() {
@@ -81,11 +82,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             } else {
                 engine::Columns::Summary
             };
-            let run = engine::run_observed_keeping(&scene, columns, &mut |s| rec.observe(s, None))?;
+            let run = engine::run_observed_keeping(scene, columns, &mut |s| rec.observe(s, None))?;
             rec.commit()?;
             run
         }
-        None => engine::run(&scene)?,
+        None => engine::run(scene)?,
     };
     if let Some(path) = &args.csv {
         run.to_table().save_csv(path)?;
@@ -95,7 +96,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     } else {
         println!(
             "{}: {} steps, {:.2} µs/step",
-            scene.name, run.steps, run.step_cost_us
+            scene.name(),
+            run.steps,
+            run.step_cost_us
         );
         println!(
             "peak heave {:.4} m, peak pitch {:.4} rad, settle {}",

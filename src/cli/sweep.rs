@@ -4,8 +4,8 @@
 use super::UsageError;
 use anyhow::{Context, Result};
 use halfcar::plot;
+use halfcar::scene::SceneDocument;
 use halfcar::sweep::{check_metric, Axis, Shard, Sweep, SweepError, SweepFigure};
-use halfcar::Scene;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::Write;
 use std::path::PathBuf;
@@ -62,8 +62,22 @@ pub struct Args {
     pub verdict: super::compare::VerdictArgs,
 }
 
+/// A sweep error as the command line says it, naming the flag it is about.
 fn usage(e: SweepError) -> UsageError {
-    UsageError(e.to_string())
+    UsageError(match &e {
+        SweepError::Conflict { a, b } => {
+            format!("--set {a} and --set {b} cannot both be swept: a scene takes only one of them")
+        }
+        SweepError::NoAxis => "a sweep needs at least one --set KEY=VALUES".into(),
+        SweepError::TooManyPoints { .. } => e.to_string(),
+        SweepError::Shard { .. } => format!("--shard {e}"),
+        SweepError::Metric { .. } => format!("--metric {e}"),
+        SweepError::Syntax { .. }
+        | SweepError::Range { .. }
+        | SweepError::DuplicateKey { .. }
+        | SweepError::Key { .. }
+        | SweepError::Point { .. } => format!("--set {e}"),
+    })
 }
 
 pub fn run(args: Args) -> Result<()> {
@@ -101,11 +115,9 @@ pub fn run(args: Args) -> Result<()> {
         Some(n) => n,
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };
-    // The file's own errors first, with their line and column.
-    Scene::load(&args.scene)?;
-    let text = std::fs::read_to_string(&args.scene)
-        .with_context(|| format!("cannot read {}", args.scene.display()))?;
-    let sweep = Sweep::new(&text, &args.scene, axes).map_err(usage)?;
+    // The file's own errors first, with their line and column; the file is read once.
+    let doc = SceneDocument::load(&args.scene)?;
+    let sweep = Sweep::new(doc, axes).map_err(usage)?;
     let range = shard.range(sweep.len());
 
     let pool = rayon::ThreadPoolBuilder::new()

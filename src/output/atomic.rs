@@ -6,15 +6,15 @@ use std::fs::File;
 use std::io::{BufWriter, Seek, SeekFrom, Write};
 use std::path::{Path, PathBuf};
 
-/// An output file could not be written.
+/// An output file could not be written. The message includes the system's reason, so the
+/// error has no separate source (an error chain prints it once).
 #[derive(Debug, thiserror::Error)]
-#[error("cannot write {path}: {source}")]
+#[error("cannot write {}: {error}", path.display())]
 pub struct WriteError {
     /// The target path.
     pub path: PathBuf,
-    /// The I/O error.
-    #[source]
-    pub source: std::io::Error,
+    /// What the system said.
+    pub error: std::io::Error,
 }
 
 /// The temporary path used while `target` is written: `.NAME.tmp-PID` beside it.
@@ -43,9 +43,9 @@ impl AtomicFile {
     /// Creates the temporary file for `target`.
     pub fn create(target: &Path) -> Result<AtomicFile, WriteError> {
         let tmp = temp_path(target);
-        let file = File::create(&tmp).map_err(|source| WriteError {
+        let file = File::create(&tmp).map_err(|error| WriteError {
             path: target.to_path_buf(),
-            source,
+            error,
         })?;
         Ok(AtomicFile {
             file: Some(BufWriter::new(file)),
@@ -65,10 +65,10 @@ impl AtomicFile {
     }
 
     /// An I/O error of this file, naming the target.
-    pub fn error(&self, source: std::io::Error) -> WriteError {
+    pub fn error(&self, error: std::io::Error) -> WriteError {
         WriteError {
             path: self.target.clone(),
-            source,
+            error,
         }
     }
 

@@ -39,19 +39,19 @@
 //!
 //! ```no_run
 //! use halfcar::record::{LinearPoint, RecordFile, RecordOptions};
+//! use halfcar::scene::SceneDocument;
 //! # fn main() -> Result<(), Box<dyn std::error::Error>> {
-//! let path = std::path::Path::new("scenes/baja-log.toml");
-//! let text = std::fs::read_to_string(path)?;
-//! let scene = halfcar::Scene::from_toml_str(&text, path)?;
-//! let linear = halfcar::linear::response::respond(&scene)?;
+//! let doc = SceneDocument::load("scenes/baja-log.toml")?;
+//! let scene = doc.scene();
+//! let linear = halfcar::linear::response::respond(scene)?;
 //! let options = RecordOptions {
 //!     rate_hz: 100.0,
-//!     scene_text: Some(text),
+//!     scene_text: Some(doc.text().to_string()),
 //!     command: "compare".into(),
 //! };
-//! let mut rec = RecordFile::create("log.mcap".as_ref(), &scene, &options)?;
-//! let dt_s = scene.run.timestep_s;
-//! let run = halfcar::engine::run_observed(&scene, &mut |s| {
+//! let mut rec = RecordFile::create("log.mcap".as_ref(), scene, &options)?;
+//! let dt_s = scene.run().timestep_s;
+//! let run = halfcar::engine::run_observed(scene, &mut |s| {
 //!     rec.observe(s, LinearPoint::at(&linear, s.t_s, dt_s))
 //! })?; // on an error `rec` is dropped: no file at the target
 //! rec.commit()?;
@@ -108,8 +108,8 @@ const CHUNK_SIZE_BYTES: u64 = 1024 * 1024;
 #[derive(Debug, thiserror::Error)]
 pub enum RecordError {
     /// The file could not be created, written, synced or renamed.
-    #[error("cannot write the recording {}: {}", .0.path.display(), .0.source)]
-    Io(#[from] WriteError),
+    #[error("cannot write the recording {}: {}", .0.path.display(), .0.error)]
+    Io(WriteError),
     /// The MCAP writer failed (usually an I/O error underneath).
     #[error("cannot write the recording: {0}")]
     Mcap(#[from] mcap::McapError),
@@ -119,6 +119,12 @@ pub enum RecordError {
     /// The recording rate is not a positive finite number.
     #[error("the recording rate must be a finite number > 0 Hz, got {0}")]
     Rate(f64),
+}
+
+impl From<WriteError> for RecordError {
+    fn from(e: WriteError) -> Self {
+        RecordError::Io(e)
+    }
 }
 
 /// The linear model's prediction at a sample's time, recorded beside the engine's values.

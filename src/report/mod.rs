@@ -16,7 +16,8 @@ use crate::linear::{modes, Mode, ModeKind};
 use crate::output::{write_atomic, WriteError};
 use crate::plot::{self, PlotError};
 use crate::road::random::class_letter;
-use crate::scene::{InitialState, Obstacle, Scene};
+use crate::scene::spec::{ObstacleSpec, RunSpec};
+use crate::scene::{Obstacle, Scene, SceneError};
 use crate::vehicle::AxleId;
 use figures::{ComfortFigure, FrfFigure, ModeShapesFigure, RoadInputFigure};
 use std::fmt::Write as _;
@@ -37,6 +38,9 @@ pub enum ReportError {
     /// The report could not be written.
     #[error(transparent)]
     Write(#[from] WriteError),
+    /// The comfort run's scene is out of range (its road seed or length).
+    #[error("the ride-comfort road: {0}")]
+    Scene(#[from] SceneError),
     /// The comfort measures could not be computed.
     #[error(transparent)]
     Comfort(#[from] ComfortError),
@@ -109,28 +113,28 @@ pub struct Report {
 }
 
 /// The comfort scene: the report's car at its speed over an ISO 8608 road that starts under
-/// the front wheel and is long enough for the whole run and the rear wheel.
-pub fn comfort_scene(scene: &Scene, options: &ReportOptions) -> Option<Scene> {
+/// the front wheel and is long enough for the whole run and the rear wheel. `None` at zero
+/// speed.
+pub fn comfort_scene(scene: &Scene, options: &ReportOptions) -> Result<Option<Scene>, SceneError> {
     let v = scene.run.speed_m_s();
     if v <= 0.0 {
-        return None;
+        return Ok(None);
     }
-    let mut s = scene.clone();
-    s.name = format!(
-        "{} on an ISO 8608 class {} road",
-        scene.name,
-        class_letter(options.road_class_k)
-    );
-    s.initial = InitialState::default();
-    s.run.duration_s = options.comfort_duration_s;
-    s.run.timestep_s = COMFORT_TIMESTEP_S;
-    s.obstacles = vec![Obstacle::Random {
-        at_m: 0.0,
-        length_m: v * options.comfort_duration_s + scene.vehicle.wheelbase_m() + 5.0,
-        class_k: options.road_class_k,
-        seed: options.road_seed,
-    }];
-    Some(s)
+    let letter = class_letter(options.road_class_k);
+    let road = ObstacleSpec {
+        at_m: Some(0.0),
+        length_m: Some(v * options.comfort_duration_s + scene.vehicle.wheelbase_m() + 5.0),
+        class: Some(letter.to_string()),
+        seed: Some(i64::try_from(options.road_seed).unwrap_or(-1)),
+        ..ObstacleSpec::new("random")
+    };
+    let run = RunSpec {
+        speed_kmh: scene.run.speed_kmh,
+        duration_s: options.comfort_duration_s,
+        timestep_s: COMFORT_TIMESTEP_S,
+    };
+    let name = format!("{} on an ISO 8608 class {letter} road", scene.name);
+    scene.on_road(&name, run, vec![road]).map(Some)
 }
 
 /// Runs the comfort scene through the linear model and weights its seat acceleration.
@@ -138,7 +142,7 @@ pub fn comfort_run(
     scene: &Scene,
     options: &ReportOptions,
 ) -> Result<Option<ComfortRun>, ReportError> {
-    let Some(s) = comfort_scene(scene, options) else {
+    let Some(s) = comfort_scene(scene, options)? else {
         return Ok(None);
     };
     let r = respond(&s)?;
@@ -635,9 +639,9 @@ pub fn to_html(r: &Report) -> Result<String, ReportError> {
 /// Builds the report of `scene` and writes `dir/report.html` atomically (creating `dir`).
 /// Returns the file's path.
 pub fn write(scene: &Scene, options: &ReportOptions, dir: &Path) -> Result<PathBuf, ReportError> {
-    std::fs::create_dir_all(dir).map_err(|source| WriteError {
+    std::fs::create_dir_all(dir).map_err(|error| WriteError {
         path: dir.to_path_buf(),
-        source,
+        error,
     })?;
     let report = build(scene, options)?;
     let html = to_html(&report)?;

@@ -62,27 +62,6 @@ pub fn step_times_s(vehicle: &Vehicle) -> (Option<f64>, Option<f64>) {
 /// A first peak must reach this share of the largest |heave| (skips numerical ripples).
 pub const FIRST_PEAK_SHARE: f64 = 0.1;
 
-fn criterion(
-    name: &str,
-    value: f64,
-    min: Option<f64>,
-    max: Option<f64>,
-    unit: &'static str,
-    source: &str,
-) -> Criterion {
-    let pass =
-        value.is_finite() && min.is_none_or(|m| value >= m) && max.is_none_or(|m| value <= m);
-    Criterion {
-        name: name.to_string(),
-        value,
-        min,
-        max,
-        pass,
-        source: source.to_string(),
-        unit,
-    }
-}
-
 /// When the response is first excited, s: 0 for an initial disturbance, else the onset of
 /// the front wheel's input (or the rear's, if earlier).
 pub fn excitation_s(scene: &Scene, r: &LinearResponse) -> f64 {
@@ -114,7 +93,7 @@ pub fn first_peak_s(t_s: &[f64], values: &[f64], from_s: f64) -> Option<f64> {
 pub fn evaluate(scene: &Scene, r: &LinearResponse, rear_onset_s: f64) -> Vec<Criterion> {
     let (lo, hi) = SAMANT_BAND_S;
     let start = excitation_s(scene, r);
-    let mut out = vec![criterion(
+    let mut out = vec![Criterion::new(
         "peak pitch within the small-angle limit",
         peak_signed(&r.pitch_rad).abs().to_degrees(),
         None,
@@ -123,7 +102,7 @@ pub fn evaluate(scene: &Scene, r: &LinearResponse, rear_onset_s: f64) -> Vec<Cri
         SMALL_ANGLE,
     )];
     let (step_first, step_settle) = step_times_s(&scene.vehicle);
-    out.push(criterion(
+    out.push(Criterion::new(
         "step response (released from a heave): time to the first heave peak in 0.2–0.5 s (Samant, as first peak)",
         step_first.unwrap_or(f64::NAN),
         Some(lo),
@@ -131,7 +110,7 @@ pub fn evaluate(scene: &Scene, r: &LinearResponse, rear_onset_s: f64) -> Vec<Cri
         "s",
         SAMANT,
     ));
-    out.push(criterion(
+    out.push(Criterion::new(
         "step response (released from a heave): 2 % settling time in 0.2–0.5 s (Samant, as settling)",
         step_settle.unwrap_or(f64::NAN),
         Some(lo),
@@ -140,7 +119,7 @@ pub fn evaluate(scene: &Scene, r: &LinearResponse, rear_onset_s: f64) -> Vec<Cri
         SAMANT,
     ));
     let first = first_peak_s(&r.t_s, &r.heave_m, start).map_or(f64::NAN, |t| t - start);
-    out.push(criterion(
+    out.push(Criterion::new(
         "scene response: time from the excitation to the first heave peak in 0.2–0.5 s",
         first,
         Some(lo),
@@ -154,7 +133,7 @@ pub fn evaluate(scene: &Scene, r: &LinearResponse, rear_onset_s: f64) -> Vec<Cri
         0.0
     };
     let settle = settle_time_s(&r.t_s, &r.heave_m, &r.pitch_rad, from).unwrap_or(f64::NAN);
-    out.push(criterion(
+    out.push(Criterion::new(
         "scene response: 2 % settling time after the last input in 0.2–0.5 s",
         settle,
         Some(lo),

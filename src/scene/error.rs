@@ -1,7 +1,7 @@
 //! Errors of loading a scene. Each names the key, the value and what is allowed.
 
 use std::fmt;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// A scene error together with the file it came from. Displayed as `FILE: message`.
 #[derive(Debug, Clone, PartialEq)]
@@ -10,6 +10,16 @@ pub struct LoadError {
     pub path: PathBuf,
     /// What is wrong with it.
     pub error: SceneError,
+}
+
+impl LoadError {
+    /// `error`, found in the file `path`.
+    pub fn new(path: &Path, error: SceneError) -> LoadError {
+        LoadError {
+            path: path.to_path_buf(),
+            error,
+        }
+    }
 }
 
 impl fmt::Display for LoadError {
@@ -46,6 +56,20 @@ pub enum SceneError {
         column: usize,
         /// The parser's message, with a suggestion for an unknown key.
         message: String,
+    },
+    /// A key the format does not have at that place.
+    #[error("line {line}, column {column}: unknown field `{key}`, expected {expected}{}", suggestion.as_ref().map(|s| format!(" (did you mean `{s}`?)")).unwrap_or_default())]
+    UnknownKey {
+        /// 1-based line of the key (1 when the scene did not come from text).
+        line: usize,
+        /// 1-based column.
+        column: usize,
+        /// The key as written.
+        key: String,
+        /// The keys allowed there, in words (`one of `a`, `b``).
+        expected: String,
+        /// The allowed key nearest to `key`, when it looks like a typo.
+        suggestion: Option<String>,
     },
     /// A number is NaN or infinite.
     #[error("`{key}` is {value}; it must be a finite number")]
@@ -151,9 +175,17 @@ impl SceneError {
             Some(span) => line_column(text, span.start),
             None => (1, 1),
         };
-        let mut message = error.message().trim().to_string();
-        if let Some(suggestion) = suggest_key(&message) {
-            message.push_str(&format!(" (did you mean `{suggestion}`?)"));
+        let message = error.message().trim().to_string();
+        if let Some((key, expected)) = unknown_key(&message) {
+            let candidates: Vec<&str> = expected.split('`').skip(1).step_by(2).collect();
+            let suggestion = crate::suggest::nearest(key, candidates).map(str::to_string);
+            return SceneError::UnknownKey {
+                line,
+                column,
+                key: key.to_string(),
+                expected: expected.to_string(),
+                suggestion,
+            };
         }
         SceneError::Parse {
             line,
@@ -163,6 +195,13 @@ impl SceneError {
     }
 }
 
+/// The key and the expected keys of serde's "unknown field `x`, expected one of `a`, `b`"
+/// (or "expected `a`").
+fn unknown_key(message: &str) -> Option<(&str, &str)> {
+    let rest = message.strip_prefix("unknown field `")?;
+    rest.split_once("`, expected ")
+}
+
 fn line_column(text: &str, offset: usize) -> (usize, usize) {
     let before = &text[..offset.min(text.len())];
     let line = before.matches('\n').count() + 1;
@@ -170,34 +209,18 @@ fn line_column(text: &str, offset: usize) -> (usize, usize) {
     (line, column)
 }
 
-/// For serde's "unknown field `x`, expected one of `a`, `b`" (or "expected `a`"), the
-/// valid key nearest to `x`, if one is near enough to be a likely typo.
-fn suggest_key(message: &str) -> Option<String> {
-    let rest = message.strip_prefix("unknown field `")?;
-    let (unknown, rest) = rest.split_once('`')?;
-    let candidates: Vec<&str> = rest.split('`').skip(1).step_by(2).collect();
-    nearest(unknown, &candidates)
-}
-
-/// The candidate nearest to `word` by Jaro–Winkler similarity, when similar enough.
-pub(crate) fn nearest(word: &str, candidates: &[&str]) -> Option<String> {
-    candidates
-        .iter()
-        .map(|c| (strsim::jaro_winkler(word, c), *c))
-        .filter(|(score, _)| *score > 0.7)
-        .max_by(|a, b| a.0.total_cmp(&b.0))
-        .map(|(_, c)| c.to_string())
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn suggests_nearest_key() {
+    fn splits_an_unknown_key() {
         let m = "unknown field `mas_kg`, expected one of `mass_kg`, `pitch_inertia_kg_m2`";
-        assert_eq!(suggest_key(m).as_deref(), Some("mass_kg"));
-        assert_eq!(suggest_key("missing field `x`"), None);
+        assert_eq!(
+            unknown_key(m),
+            Some(("mas_kg", "one of `mass_kg`, `pitch_inertia_kg_m2`"))
+        );
+        assert_eq!(unknown_key("missing field `x`"), None);
     }
 
     #[test]

@@ -37,25 +37,21 @@ pub mod figure;
 use crate::compare::{compare, compare_run, CompareError, CompareOptions, Comparison};
 use crate::engine::{run_many, share_a_world};
 use crate::output::Table;
-use crate::scene::file::SceneFile;
-use crate::scene::{validate_in, LoadError, Scene, SceneError};
+use crate::scene::{EditedError, Scene, SceneDocument, SceneError, EXCLUSIVE_KEYS};
+use crate::suggest::nearest;
 use rayon::prelude::*;
 use std::ops::Range;
-use std::path::{Path, PathBuf};
 
 pub use figure::SweepFigure;
 
 /// Most points a sweep may have.
 pub const MAX_POINTS: usize = 1_000_000;
 
-/// Keys of which a table takes at most one: setting one removes the other.
-const EXCLUSIVE_KEYS: &[(&str, &str)] = &[("damping_ratio", "damping_ns_per_m")];
-
-/// A sweep could not be set up. Every message names the `--set` input it is about.
+/// A sweep could not be set up. Every message names the key, value or part it is about.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SweepError {
     /// A `--set` argument that is not `KEY=START:STOP:STEP` or `KEY=a,b,c`.
-    #[error("--set `{spec}`: {why}; expected KEY=START:STOP:STEP or KEY=a,b,c")]
+    #[error("`{spec}`: {why}; expected KEY=START:STOP:STEP or KEY=a,b,c")]
     Syntax {
         /// The argument as given.
         spec: String,
@@ -63,7 +59,7 @@ pub enum SweepError {
         why: String,
     },
     /// A range whose step is zero, goes the wrong way, or gives too many points.
-    #[error("--set {key}={range}: {why}")]
+    #[error("{key}={range}: {why}")]
     Range {
         /// The key.
         key: String,
@@ -73,15 +69,13 @@ pub enum SweepError {
         why: String,
     },
     /// The same key in two `--set` arguments.
-    #[error(
-        "--set {key} is given twice; give each key once (a list `KEY=a,b,c` takes many values)"
-    )]
+    #[error("{key} is given twice; give each key once (a list `KEY=a,b,c` takes many values)")]
     DuplicateKey {
         /// The key.
         key: String,
     },
     /// Two keys that a scene cannot take together.
-    #[error("--set {a} and --set {b} cannot both be swept: a scene takes only one of them")]
+    #[error("{a} and {b} cannot both be swept: a scene takes only one of them")]
     Conflict {
         /// One key.
         a: String,
@@ -89,7 +83,7 @@ pub enum SweepError {
         b: String,
     },
     /// A key that is not a numeric value of the scene format.
-    #[error("--set {key}: {why}")]
+    #[error("{key}: {why}")]
     Key {
         /// The key.
         key: String,
@@ -97,7 +91,7 @@ pub enum SweepError {
         why: String,
     },
     /// A point whose scene is invalid (a value out of range, or a wrong type).
-    #[error("--set {assignment}: {error}")]
+    #[error("{assignment}: {error}")]
     Point {
         /// `KEY=VALUE` for every axis at the point, comma separated.
         assignment: String,
@@ -113,10 +107,10 @@ pub enum SweepError {
         limit: usize,
     },
     /// No axis.
-    #[error("a sweep needs at least one --set KEY=VALUES")]
+    #[error("a sweep needs at least one axis: a key and its values")]
     NoAxis,
     /// A `--shard` argument that is not `I/N` with 1 ≤ I ≤ N.
-    #[error("--shard `{spec}`: {why}; expected I/N with 1 <= I <= N, such as 2/8")]
+    #[error("`{spec}`: {why}; expected I/N with 1 <= I <= N, such as 2/8")]
     Shard {
         /// The argument as given.
         spec: String,
@@ -124,7 +118,7 @@ pub enum SweepError {
         why: String,
     },
     /// A metric name that is not a result column.
-    #[error("--metric `{name}` is not a metric{suggestion}; allowed: {allowed}")]
+    #[error("`{name}` is not a metric{suggestion}; allowed: {allowed}")]
     Metric {
         /// The name as given.
         name: String,
@@ -133,9 +127,6 @@ pub enum SweepError {
         /// The metric names.
         allowed: String,
     },
-    /// The base scene itself does not load.
-    #[error(transparent)]
-    Base(#[from] LoadError),
 }
 
 /// One swept key and its values, in sweep order.
@@ -299,133 +290,6 @@ impl Shard {
     }
 }
 
-/// The kind of a TOML value, in words.
-fn kind_of(v: &toml::Value) -> &'static str {
-    match v {
-        toml::Value::String(_) => "text",
-        toml::Value::Integer(_) | toml::Value::Float(_) => "a number",
-        toml::Value::Boolean(_) => "true/false",
-        toml::Value::Datetime(_) => "a date",
-        toml::Value::Array(_) => "an array",
-        toml::Value::Table(_) => "a table",
-    }
-}
-
-/// Sets the number at dotted `key` in `doc`, creating missing tables (optional ones such as
-/// `[initial]`; a table the format does not have is caught when the document is loaded).
-/// An integral value is stored as a TOML integer, which the format also takes for real
-/// numbers; a fractional one as a float.
-pub fn set_number(doc: &mut toml::Table, key: &str, value: f64) -> Result<(), SweepError> {
-    let err = |why: String| SweepError::Key {
-        key: key.to_string(),
-        why,
-    };
-    let parts: Vec<&str> = key.split('.').collect();
-    let mut table = doc;
-    let mut i = 0;
-    while i + 1 < parts.len() {
-        let part = parts[i];
-        let prefix = parts[..=i].join(".");
-        if part.parse::<usize>().is_ok() {
-            return Err(err(format!(
-                "`{prefix}`: an index must follow an array name"
-            )));
-        }
-        let next_is_index = parts[i + 1].parse::<usize>().ok();
-        if !table.contains_key(part) {
-            if let Some(n) = next_is_index {
-                return Err(err(format!(
-                    "the scene has no `{prefix}` entries, so no `{prefix}.{n}`"
-                )));
-            }
-            table.insert(part.to_string(), toml::Value::Table(toml::Table::new()));
-        }
-        let entry = table.get_mut(part).expect("present or just inserted");
-        match entry {
-            toml::Value::Table(t) => {
-                if next_is_index.is_some() {
-                    return Err(err(format!("`{prefix}` is a table, not an array")));
-                }
-                table = t;
-                i += 1;
-            }
-            toml::Value::Array(items) => {
-                let Some(n) = next_is_index else {
-                    return Err(err(format!(
-                        "`{prefix}` is an array; index it from 0, as in `{prefix}.0.{}`",
-                        parts[i + 1]
-                    )));
-                };
-                let len = items.len();
-                match items.get_mut(n) {
-                    Some(toml::Value::Table(t)) => table = t,
-                    Some(other) => {
-                        return Err(err(format!(
-                            "`{prefix}.{n}` is {}, not a table",
-                            kind_of(other)
-                        )))
-                    }
-                    None => {
-                        return Err(err(format!(
-                            "the scene has {len} `{prefix}` entr{} (indices from 0), so no `{prefix}.{n}`",
-                            if len == 1 { "y" } else { "ies" }
-                        )))
-                    }
-                }
-                if i + 2 >= parts.len() {
-                    return Err(err(format!(
-                        "`{prefix}.{n}` is a table; name one of its values"
-                    )));
-                }
-                i += 2;
-            }
-            other => {
-                return Err(err(format!(
-                    "`{prefix}` is {}, not a table",
-                    kind_of(other)
-                )))
-            }
-        }
-    }
-    let leaf = parts[parts.len() - 1];
-    if leaf.parse::<usize>().is_ok() {
-        return Err(err(format!("`{key}` ends in an index; name a value")));
-    }
-    if let Some(existing) = table.get(leaf) {
-        if !matches!(existing, toml::Value::Integer(_) | toml::Value::Float(_)) {
-            return Err(err(format!(
-                "`{key}` is {} in the scene, not a number",
-                kind_of(existing)
-            )));
-        }
-    }
-    let integral = value.fract() == 0.0 && value.abs() < 9.0e15;
-    let v = if integral {
-        toml::Value::Integer(value as i64)
-    } else {
-        toml::Value::Float(value)
-    };
-    table.insert(leaf.to_string(), v);
-    for (a, b) in EXCLUSIVE_KEYS {
-        if leaf == *a {
-            table.remove(*b);
-        } else if leaf == *b {
-            table.remove(*a);
-        }
-    }
-    Ok(())
-}
-
-/// The candidate nearest to `word` by Jaro–Winkler similarity, when similar enough.
-fn nearest<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<&'a str> {
-    candidates
-        .into_iter()
-        .map(|c| (strsim::jaro_winkler(word, c), c))
-        .filter(|(score, _)| *score > 0.7)
-        .max_by(|a, b| a.0.total_cmp(&b.0))
-        .map(|(_, c)| c)
-}
-
 /// A grid of scene values over a base scene, validated at every point.
 #[derive(Debug, Clone)]
 pub struct Sweep {
@@ -433,19 +297,13 @@ pub struct Sweep {
     pub name: String,
     /// The swept keys, outermost first.
     pub axes: Vec<Axis>,
-    base: toml::Table,
-    path: PathBuf,
+    base: SceneDocument,
     points: usize,
 }
 
 impl Sweep {
-    /// Sets up a sweep of `axes` over the scene text `base_text` (`path` names it in errors)
-    /// and validates every point.
-    pub fn new(base_text: &str, path: &Path, axes: Vec<Axis>) -> Result<Sweep, SweepError> {
-        let base_scene = Scene::from_toml_str(base_text, path)?;
-        let base: toml::Table = base_text
-            .parse()
-            .expect("text that loaded as a scene parses as TOML");
+    /// Sets up a sweep of `axes` over the scene document `base` and validates every point.
+    pub fn new(base: SceneDocument, axes: Vec<Axis>) -> Result<Sweep, SweepError> {
         if axes.is_empty() {
             return Err(SweepError::NoAxis);
         }
@@ -486,16 +344,17 @@ impl Sweep {
             });
         }
         let sweep = Sweep {
-            name: base_scene.name,
+            name: base.scene().name().to_string(),
             axes,
             base,
-            path: path.to_path_buf(),
             points,
         };
         // Key errors first (they hold at every point), then each point in order.
         for a in &sweep.axes {
-            let mut doc = sweep.base.clone();
-            set_number(&mut doc, &a.key, a.values[0])?;
+            sweep.base.check_key(&a.key).map_err(|e| SweepError::Key {
+                key: e.key,
+                why: e.why,
+            })?;
         }
         (0..points)
             .into_par_iter()
@@ -541,51 +400,47 @@ impl Sweep {
             .join(", ")
     }
 
-    /// The scene of point `index`, loaded like a file.
+    /// The scene of point `index`, validated as a file would be.
     pub fn scene(&self, index: usize) -> Result<Scene, SweepError> {
         let values = self.values(index);
-        let mut doc = self.base.clone();
-        for (a, &v) in self.axes.iter().zip(&values) {
-            set_number(&mut doc, &a.key, v)?;
-        }
+        let pairs: Vec<(&str, f64)> = self
+            .axes
+            .iter()
+            .zip(&values)
+            .map(|(a, &v)| (a.key.as_str(), v))
+            .collect();
         let point_err = |error: String| SweepError::Point {
             assignment: self.assignment(&values),
             error,
         };
-        let raw: SceneFile = toml::Value::Table(doc)
-            .try_into()
-            .map_err(|e: toml::de::Error| {
-                let message = e.message().trim().to_string();
-                if let Some(rest) = message.strip_prefix("unknown field `") {
-                    let (field, expected) = rest.split_once('`').unwrap_or((rest, ""));
-                    let candidates: Vec<&str> = expected.split('`').skip(1).step_by(2).collect();
-                    let key = self
-                        .axes
-                        .iter()
-                        .find(|a| a.key.split('.').any(|p| p == field))
-                        .map_or(field.to_string(), |a| a.key.clone());
-                    let hint = nearest(field, candidates.iter().copied())
+        self.base.edited(&pairs).map_err(|e| match e {
+            EditedError::Key(e) => SweepError::Key {
+                key: e.key,
+                why: e.why,
+            },
+            EditedError::Scene(SceneError::UnknownKey {
+                key: field,
+                expected,
+                suggestion,
+                ..
+            }) => SweepError::Key {
+                key: self
+                    .axes
+                    .iter()
+                    .find(|a| a.key.split('.').any(|p| p == field))
+                    .map_or(field.clone(), |a| a.key.clone()),
+                why: format!(
+                    "the scene format has no key `{field}` there{}; expected {expected}",
+                    suggestion
                         .map(|c| format!(" (did you mean `{c}`?)"))
-                        .unwrap_or_default();
-                    SweepError::Key {
-                        key,
-                        why: format!(
-                            "the scene format has no key `{field}` there{hint}; {}",
-                            expected.trim_start_matches(", ")
-                        ),
-                    }
-                } else {
-                    point_err(message)
-                }
-            })?;
-        // Relative `profile` files are found beside the scene file, as when it is loaded.
-        let base_dir = self.path.parent().unwrap_or(Path::new(""));
-        validate_in(&raw, base_dir).map_err(|e| {
-            let message = match e {
-                SceneError::Parse { message, .. } => message,
-                other => other.to_string(),
-            };
-            point_err(format!("{}: {message}", self.path.display()))
+                        .unwrap_or_default()
+                ),
+            },
+            // A wrong type, found before any value is checked.
+            EditedError::Scene(SceneError::Parse { message, .. }) => point_err(message),
+            EditedError::Scene(other) => {
+                point_err(format!("{}: {other}", self.base.path().display()))
+            }
         })
     }
 
@@ -973,7 +828,7 @@ mod tests {
              [vehicle.front]\ncg_distance_m = 0.7\nstiffness_n_per_m = 1e4\ndamping_ratio = 0.4\n\
              [vehicle.rear]\ncg_distance_m = 0.6\nstiffness_n_per_m = 1e4\ndamping_ratio = 0.4\n\
              [run]\nspeed_kmh = 10\nduration_s = 1\ntimestep_s = 0.001\n",
-            Path::new("t.toml"),
+            std::path::Path::new("t.toml"),
         )
         .unwrap();
         let mut scenes: Vec<(usize, Scene)> = (0..21).map(|i| (i, base.clone())).collect();
@@ -998,39 +853,5 @@ mod tests {
         assert_eq!(worlds.len(), 9);
         assert_eq!(batch_size(0), 1);
         assert_eq!(batch_size(1000), CARS_PER_WORLD);
-    }
-
-    #[test]
-    fn sets_nested_and_indexed_keys() {
-        let mut doc: toml::Table = "[run]\nspeed_kmh = 20\n[vehicle.front]\ndamping_ratio = 0.4\n[[obstacle]]\nkind = \"log\"\ndiameter_m = 0.4\n"
-            .parse()
-            .unwrap();
-        set_number(&mut doc, "run.speed_kmh", 12.5).unwrap();
-        set_number(&mut doc, "obstacle.0.diameter_m", 0.2).unwrap();
-        set_number(&mut doc, "vehicle.front.damping_ns_per_m", 500.0).unwrap();
-        set_number(&mut doc, "initial.heave_m", 0.01).unwrap();
-        assert_eq!(doc["run"]["speed_kmh"].as_float(), Some(12.5));
-        assert_eq!(doc["obstacle"][0]["diameter_m"].as_float(), Some(0.2));
-        assert_eq!(
-            doc["vehicle"]["front"]["damping_ns_per_m"].as_integer(),
-            Some(500)
-        );
-        assert!(doc["vehicle"]["front"].get("damping_ratio").is_none());
-        assert_eq!(doc["initial"]["heave_m"].as_float(), Some(0.01));
-        for bad in [
-            "obstacle.1.diameter_m",
-            "obstacle.diameter_m",
-            "obstacle.0",
-            "run.speed_kmh.x",
-            "obstacle.0.kind",
-            "vehicle.front",
-            "run.0.x",
-        ] {
-            let e = set_number(&mut doc, bad, 1.0).unwrap_err();
-            assert!(
-                matches!(e, SweepError::Key { ref key, .. } if key == bad),
-                "{bad}: {e}"
-            );
-        }
     }
 }

@@ -1,0 +1,99 @@
+//! The obstacle kinds of a scene and the keys each takes.
+
+use std::path::PathBuf;
+
+/// The obstacle kinds, and the keys each takes besides `kind`.
+pub(crate) const OBSTACLE_KEYS: &[(&str, &[&str])] = &[
+    ("log", &["at_m", "diameter_m"]),
+    ("bump", &["at_m", "height_m", "length_m"]),
+    ("step", &["at_m", "height_m"]),
+    ("pothole", &["at_m", "depth_m", "length_m"]),
+    ("ramp", &["at_m", "height_m", "length_m"]),
+    (
+        "washboard",
+        &["at_m", "amplitude_m", "wavelength_m", "count"],
+    ),
+    (
+        "pulse",
+        &["amplitude_m", "omega_rad_s", "start_s", "rear_lag_s"],
+    ),
+    ("random", &["at_m", "length_m", "class", "seed"]),
+    ("profile", &["at_m", "file"]),
+];
+
+/// An obstacle on the road. `at_m` is the distance from the front tyre's contact point at
+/// t = 0 to where the obstacle begins.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Obstacle {
+    /// A cylinder of `diameter_m` lying across the track, resting on the ground.
+    Log { at_m: f64, diameter_m: f64 },
+    /// A haversine bump: h/2·(1 − cos 2πs/L) for 0 ≤ s ≤ L.
+    Bump {
+        at_m: f64,
+        height_m: f64,
+        length_m: f64,
+    },
+    /// A sharp step of `height_m` (negative = down) that stays for the rest of the road.
+    Step { at_m: f64, height_m: f64 },
+    /// A rectangular hole of `depth_m` and `length_m` with vertical walls.
+    Pothole {
+        at_m: f64,
+        depth_m: f64,
+        length_m: f64,
+    },
+    /// A straight rise of `height_m` over `length_m`, level after it.
+    Ramp {
+        at_m: f64,
+        height_m: f64,
+        length_m: f64,
+    },
+    /// `count` full waves A·(1 − cos 2πs/λ): crests 2A high, never below the ground.
+    Washboard {
+        at_m: f64,
+        amplitude_m: f64,
+        wavelength_m: f64,
+        count: u32,
+    },
+    /// The paper's input, prescribed at the wheel centres: A·sin(ω(t − start)) for
+    /// 0 ≤ t − start ≤ π/ω at the front, the same `rear_lag_s` later at the rear.
+    Pulse {
+        amplitude_m: f64,
+        omega_rad_s: f64,
+        start_s: f64,
+        rear_lag_s: f64,
+    },
+    /// An ISO 8608 random road of `length_m` from `at_m`, of class `class_k` (1 = A … 8 = H),
+    /// generated for `seed` ([`crate::road::random`]).
+    Random {
+        at_m: f64,
+        length_m: f64,
+        class_k: u8,
+        seed: u64,
+    },
+    /// A measured profile from a CSV of `x_m,height_m` ([`crate::road::profile`]), its first
+    /// row at `at_m`, resampled to `heights` every `dx_m`. `file` is the path as resolved
+    /// against the scene file's directory.
+    Profile {
+        at_m: f64,
+        file: PathBuf,
+        dx_m: f64,
+        heights: std::sync::Arc<[f64]>,
+    },
+}
+
+impl Obstacle {
+    /// The `kind` key's value for this obstacle.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Obstacle::Log { .. } => "log",
+            Obstacle::Bump { .. } => "bump",
+            Obstacle::Step { .. } => "step",
+            Obstacle::Pothole { .. } => "pothole",
+            Obstacle::Ramp { .. } => "ramp",
+            Obstacle::Washboard { .. } => "washboard",
+            Obstacle::Pulse { .. } => "pulse",
+            Obstacle::Random { .. } => "random",
+            Obstacle::Profile { .. } => "profile",
+        }
+    }
+}

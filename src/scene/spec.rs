@@ -1,0 +1,184 @@
+//! A scene as written: structs that mirror the scene file key for key (stage one of loading).
+//!
+//! Every table denies unknown keys. No value is checked here beyond its type; the checks live
+//! in stage two, which turns a [`SceneSpec`] into a [`super::Scene`]. A program can fill these
+//! structs itself (every one has a `Default`) and call [`SceneSpec::build`]: that is the
+//! scene builder, with the same checks and errors as a file. Units and defaults are those of
+//! the scene format (`docs/scene-format.md`); `None` means the key is absent.
+
+use serde::Deserialize;
+
+/// The whole scene.
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SceneSpec {
+    /// `name`: shown in tables, plots and reports.
+    pub name: String,
+    /// `[vehicle]`.
+    pub vehicle: VehicleSpec,
+    /// `[run]`.
+    pub run: RunSpec,
+    /// `[initial]`, optional.
+    pub initial: Option<InitialSpec>,
+    /// `[[obstacle]]` entries, in order.
+    #[serde(default)]
+    pub obstacle: Vec<ObstacleSpec>,
+    /// `[engine]`, optional.
+    pub engine: Option<EngineSpec>,
+}
+
+/// `[vehicle]`.
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VehicleSpec {
+    /// Sprung mass M, kg (> 0).
+    pub mass_kg: f64,
+    /// Pitch inertia J0 about the CG, kg·m² (> 0).
+    pub pitch_inertia_kg_m2: f64,
+    /// CG height at rest, m (> 0). Default: the front wheel radius.
+    pub cg_height_m: Option<f64>,
+    /// Driver's seat, m forward of the CG. Default 0.
+    pub seat_x_m: Option<f64>,
+    /// `[vehicle.front]`.
+    pub front: AxleSpec,
+    /// `[vehicle.rear]`.
+    pub rear: AxleSpec,
+}
+
+/// `[vehicle.front]` and `[vehicle.rear]`.
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AxleSpec {
+    /// Distance from the CG, m (> 0).
+    pub cg_distance_m: f64,
+    /// Equivalent tyre + spring stiffness k, N/m (> 0).
+    pub stiffness_n_per_m: f64,
+    /// Damper c, N·s/m (>= 0); exactly one of this and `damping_ratio`.
+    pub damping_ns_per_m: Option<f64>,
+    /// Damping ratio by the paper's eq. 7 (>= 0); exactly one of this and `damping_ns_per_m`.
+    pub damping_ratio: Option<f64>,
+    /// Wheel radius, m (> 0). Default 0.29.
+    pub wheel_radius_m: Option<f64>,
+    /// Wheel mass, kg (> 0). Default 2.0.
+    pub wheel_mass_kg: Option<f64>,
+    /// Compression to the bump stop, m (> 0). Default: none.
+    pub bump_travel_m: Option<f64>,
+    /// Extension to the rebound stop, m (> 0). Default: none.
+    pub rebound_travel_m: Option<f64>,
+}
+
+/// `[run]`.
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunSpec {
+    /// Forward speed, km/h (>= 0).
+    pub speed_kmh: f64,
+    /// Simulated time, s (> 0).
+    pub duration_s: f64,
+    /// Step of both models, s (> 0, at most `duration_s`).
+    pub timestep_s: f64,
+}
+
+/// `[initial]`: the start, displaced from static equilibrium.
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InitialSpec {
+    /// Heave, m, positive up. Default 0.
+    pub heave_m: Option<f64>,
+    /// Pitch, rad, positive nose up. Default 0.
+    pub pitch_rad: Option<f64>,
+    /// Heave rate, m/s. Default 0.
+    pub heave_velocity_m_s: Option<f64>,
+    /// Pitch rate, rad/s. Default 0.
+    pub pitch_velocity_rad_s: Option<f64>,
+}
+
+/// One `[[obstacle]]`: every key any kind may take; stage two checks which apply to `kind`.
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ObstacleSpec {
+    /// The kind: `log`, `bump`, `step`, `pothole`, `ramp`, `washboard`, `pulse`, `random`,
+    /// `profile`.
+    pub kind: String,
+    /// Where the obstacle begins along the track, m (>= 0).
+    pub at_m: Option<f64>,
+    /// Log diameter, m (> 0).
+    pub diameter_m: Option<f64>,
+    /// Bump, ramp or step height, m.
+    pub height_m: Option<f64>,
+    /// Bump, pothole, ramp or random-road length, m (> 0).
+    pub length_m: Option<f64>,
+    /// Pothole depth, m (> 0).
+    pub depth_m: Option<f64>,
+    /// Washboard or pulse amplitude, m.
+    pub amplitude_m: Option<f64>,
+    /// Washboard wavelength, m (> 0).
+    pub wavelength_m: Option<f64>,
+    /// Washboard waves (1 to 100000).
+    pub count: Option<i64>,
+    /// Pulse circular frequency, rad/s (> 0).
+    pub omega_rad_s: Option<f64>,
+    /// Pulse start, s (>= 0).
+    pub start_s: Option<f64>,
+    /// Pulse lag of the rear wheel, s (>= 0). Default: wheelbase / speed.
+    pub rear_lag_s: Option<f64>,
+    /// Random-road class, `"A"` to `"H"`.
+    pub class: Option<String>,
+    /// Random-road seed (>= 0). Default 0.
+    pub seed: Option<i64>,
+    /// Profile CSV, relative to the scene file.
+    pub file: Option<String>,
+}
+
+/// `[engine]`: settings of the Rapier model only.
+#[derive(Debug, Clone, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EngineSpec {
+    /// `"rig"` or `"torque"`. Default `"rig"`.
+    pub drive: Option<String>,
+    /// `"ball"` or `"cylinder"`. Default `"ball"`.
+    pub wheel_shape: Option<String>,
+    /// Cylinder wheel width, m (> 0). Default 0.2.
+    pub wheel_width_m: Option<f64>,
+    /// Tyre–road friction coefficient (>= 0). Default 1.0.
+    pub friction: Option<f64>,
+    /// Solver iterations per step (1 to 64). Default 4.
+    pub solver_iterations: Option<i64>,
+    /// Stabilization passes per solver iteration (0 to 64). Default 1.
+    pub stabilization_iterations: Option<i64>,
+    /// Contact natural frequency, Hz (> 0). Default 300.
+    pub contact_natural_frequency_hz: Option<f64>,
+    /// Contact damping ratio (>= 0). Default 10.
+    pub contact_damping_ratio: Option<f64>,
+    /// Drive torque cap for `drive = "torque"`, N·m (> 0). Default 400.
+    pub max_drive_torque_nm: Option<f64>,
+}
+
+impl ObstacleSpec {
+    /// An obstacle of `kind` with no keys set.
+    pub fn new(kind: &str) -> ObstacleSpec {
+        ObstacleSpec {
+            kind: kind.to_string(),
+            ..ObstacleSpec::default()
+        }
+    }
+
+    /// A log of `diameter_m` whose near side is at `at_m`.
+    pub fn log(at_m: f64, diameter_m: f64) -> ObstacleSpec {
+        ObstacleSpec {
+            at_m: Some(at_m),
+            diameter_m: Some(diameter_m),
+            ..ObstacleSpec::new("log")
+        }
+    }
+
+    /// A haversine bump `height_m` high and `length_m` long from `at_m`.
+    pub fn bump(at_m: f64, height_m: f64, length_m: f64) -> ObstacleSpec {
+        ObstacleSpec {
+            at_m: Some(at_m),
+            height_m: Some(height_m),
+            length_m: Some(length_m),
+            ..ObstacleSpec::new("bump")
+        }
+    }
+}
