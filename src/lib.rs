@@ -1,3 +1,4 @@
+#![warn(missing_docs)]
 //! # halfcar
 //!
 //! Ride (vertical) dynamics of a vehicle modelled as a half car: one sprung body that heaves
@@ -6,6 +7,17 @@
 //! - [`linear`]: the analytic 2-DOF model of Matos et al. (CILAMCE 2020): modes, damping,
 //!   exact time response and frequency response;
 //! - [`engine`]: the car in the Rapier physics engine, wheels rolling over obstacle colliders.
+//!
+//! [`compare`] runs a scene through both and says where the linear model holds.
+//!
+//! ```
+//! use halfcar::{compare, Scene};
+//!
+//! let scene = Scene::load("scenes/gentle-bump.toml")?;
+//! let c = compare::compare(&scene, &compare::CompareOptions::default())?;
+//! assert!(c.metrics.linear_valid);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 //!
 //! ## Conventions
 //!
@@ -18,18 +30,19 @@
 //! - Road coordinate `s`: distance along the track from the front tyre's contact point at
 //!   t = 0. An obstacle's `at_m` is its start in `s`.
 //!
-//! ## Modules
+//! ## Modules, from the bottom layer up
 //!
-//! - [`scene`]: the TOML scene format, loaded in two stages (file → validated [`scene::Scene`]);
+//! Each module imports only those listed before it (`docs/architecture.md`).
+//!
 //! - [`vehicle`]: parameters and derived values (axle loads, eq. 7 damping ratios);
-//! - [`road`]: obstacles as geometry;
-//! - [`linear`]: the analytic model;
-//! - [`engine`]: the Rapier model;
+//! - [`series`]: metrics of time series (peaks, settling, NRMSE, intervals);
+//! - [`road`]: road geometry and the wheel-centre envelope;
+//! - [`output`]: atomic file output and CSV tables; [`plot`]: the drawing toolkit;
 //! - [`comfort`]: ISO 2631-1 W_k weighting, a_w, VDV and the Annex C comfort band;
+//! - [`scene`]: the scene format, loaded in two stages (file → validated [`Scene`]);
+//! - [`linear`]: the analytic model; [`criteria`]: design checks with their sources;
+//! - [`engine`]: the Rapier model;
 //! - [`compare`]: engine vs linear model, metrics and the validity verdict;
-//! - [`criteria`]: design checks with their sources;
-//! - [`plot`]: PNG/SVG figures;
-//! - [`output`]: atomic file output and CSV tables;
 //! - [`record`]: MCAP recordings of engine runs for Foxglove;
 //! - [`sweep`]: parameter sweeps over scene values, in parallel, and the validity map;
 //! - [`report`]: the self-contained HTML design report.
@@ -52,3 +65,8 @@ pub mod vehicle;
 
 pub use scene::Scene;
 pub use vehicle::{AxleId, Vehicle};
+
+/// The README's code runs as a doc test, so its library example stays true.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;

@@ -120,7 +120,7 @@ pub fn svg_text(size: (u32, u32), figure: &impl Figure) -> Result<String, PlotEr
 
 /// Draws a chart's series legend in the project's style (white box, grey border) at
 /// `position`, with text `font_px` high.
-pub fn draw_legend<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate>(
+pub(crate) fn draw_legend<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate>(
     chart: &mut ChartContext<'a, DB, CT>,
     position: SeriesLabelPosition,
     font_px: u32,
@@ -136,6 +136,6 @@ pub fn draw_legend<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTransl
 }
 
 /// Stringifies a plotters drawing error.
-pub fn de<E: std::fmt::Display>(e: E) -> String {
+pub(crate) fn de<E: std::fmt::Display>(e: E) -> String {
     e.to_string()
 }

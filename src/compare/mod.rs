@@ -61,6 +61,17 @@ pub struct Comparison {
 }
 
 /// Runs both models on `scene` and compares them.
+///
+/// ```
+/// use halfcar::compare::{compare, CompareOptions};
+///
+/// // The 40 cm log at 20 km/h throws the car: the linear model is far outside its validity.
+/// let scene = halfcar::Scene::load("scenes/baja-log.toml")?;
+/// let c = compare(&scene, &CompareOptions::default())?;
+/// assert!(!c.metrics.linear_valid);
+/// assert!(c.metrics.lift_off.iter().any(|l| l.wheel == "front"));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn compare(scene: &Scene, options: &CompareOptions) -> Result<Comparison, CompareError> {
     let engine = engine::run(scene)?;
     compare_run(scene, engine, options)

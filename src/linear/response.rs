@@ -477,6 +477,16 @@ pub fn road_inputs(scene: &Scene) -> Result<WheelInputs, ResponseError> {
 }
 
 /// The time response of a scene: its road inputs ([`road_inputs`]) from its initial state.
+///
+/// ```
+/// use halfcar::linear::response::respond;
+///
+/// // The paper's 0.4 m trunk pulse (Matos et al., Fig. 5): about 6.7 cm of heave.
+/// let scene = halfcar::Scene::load("scenes/baja-paper.toml")?;
+/// let r = respond(&scene)?;
+/// assert!((r.peak_heave_m() - 0.0666).abs() < 1e-3);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn respond(scene: &Scene) -> Result<LinearResponse, ResponseError> {
     let inputs = road_inputs(scene)?;
     simulate(

@@ -16,45 +16,74 @@ use std::sync::Arc;
 #[derive(Debug, Clone, PartialEq)]
 pub enum Shape {
     /// A solid circle (the log's cross-section) of `radius_m`, centre at (`centre_s_m`, radius).
-    Circle { centre_s_m: f64, radius_m: f64 },
+    Circle {
+        /// Centre along the track, m.
+        centre_s_m: f64,
+        /// Radius, m.
+        radius_m: f64,
+    },
     /// A haversine bump h/2·(1 − cos 2π(s − start)/L).
     Haversine {
+        /// Where the shape begins along the track, m.
         start_s_m: f64,
+        /// Height, m.
         height_m: f64,
+        /// Length along the track, m.
         length_m: f64,
     },
     /// A half sine h·sin(π(s − start)/L) (the pulse's road equivalent).
     HalfSine {
+        /// Where the shape begins along the track, m.
         start_s_m: f64,
+        /// Height, m.
         height_m: f64,
+        /// Length along the track, m.
         length_m: f64,
     },
     /// A vertical step of `height_m` (negative = down) at `start_s_m`, level after.
-    Step { start_s_m: f64, height_m: f64 },
+    Step {
+        /// Where the shape begins along the track, m.
+        start_s_m: f64,
+        /// Height, m; negative for a step down.
+        height_m: f64,
+    },
     /// A rectangular hole `depth_m` deep from `start_s_m` for `length_m`.
     Pothole {
+        /// Where the shape begins along the track, m.
         start_s_m: f64,
+        /// Depth below the level, m.
         depth_m: f64,
+        /// Length along the track, m.
         length_m: f64,
     },
     /// A linear rise of `height_m` over `length_m`, level after.
     Ramp {
+        /// Where the shape begins along the track, m.
         start_s_m: f64,
+        /// Height, m.
         height_m: f64,
+        /// Length along the track, m.
         length_m: f64,
     },
     /// `count` waves A·(1 − cos 2π(s − start)/λ).
     Washboard {
+        /// Where the shape begins along the track, m.
         start_s_m: f64,
+        /// Amplitude A, m.
         amplitude_m: f64,
+        /// Wavelength λ, m.
         wavelength_m: f64,
+        /// Number of waves.
         count: u32,
     },
     /// A sampled profile: `heights[j]` at `start_s_m + j·dx_m`, linear between samples, 0
     /// outside (random roads and measured profiles).
     Samples {
+        /// Where the shape begins along the track, m.
         start_s_m: f64,
+        /// Sample spacing, m.
         dx_m: f64,
+        /// Heights, m, one per sample.
         heights: Arc<[f64]>,
     },
 }
