@@ -33,7 +33,7 @@ pub fn road_end_s_m(road: &Road) -> f64 {
 
 /// The colliders of a scene's road ([`colliders`]) over the stretch its car can reach: from
 /// behind the rear wheel at the start to past the front wheel at the end of the run or of
-/// the last obstacle, whichever is further, with [`ROAD_MARGIN_M`] at each end. The engine
+/// the last obstacle, whichever is further, with `ROAD_MARGIN_M` at each end. The engine
 /// and the recording both draw exactly these.
 pub fn scene_colliders(scene: &Scene, road: &Road) -> Vec<Collider> {
     let v = &scene.vehicle;

@@ -1,0 +1,154 @@
+//! The collector: samples into an [`EngineRun`]'s columns, contact-free stretches into
+//! [`LiftOff`] intervals.
+
+use super::{ground, EngineRun, LiftOff, Sample, WheelSample, WheelSeries};
+use crate::road::Road;
+use crate::scene::Scene;
+use crate::vehicle::AxleId;
+
+/// Which columns an [`EngineRun`] keeps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Columns {
+    /// Every column (for CSV and comparison).
+    All,
+    /// Only what the summary needs: t, heave, pitch, forward speed and the wheel rises
+    /// (6 of 18 columns). The other columns are left empty; lift-off is still complete. For
+    /// long runs whose samples stream to an observer (a recording) instead.
+    Summary,
+}
+
+/// Smallest gap between a wheel and the road for an interval without contact impulse to
+/// count as lift-off, m. The solver leaves a wheel riding the road without impulse for a
+/// step or two now and then; a real flight opens a gap. 1 mm is far above the wheel's static
+/// sink into the contact and far below any gap that matters to the linear model (figures in
+/// `docs/models.md`).
+pub const LIFT_OFF_MIN_GAP_M: f64 = 1e-3;
+
+/// Keeps a contact-free interval as lift-off if the wheel really left the road
+/// ([`LIFT_OFF_MIN_GAP_M`]).
+fn close(closed: &mut Vec<LiftOff>, l: LiftOff) {
+    if l.max_gap_m >= LIFT_OFF_MIN_GAP_M {
+        closed.push(l);
+    }
+}
+
+/// Collects samples into columns and lift-off intervals.
+pub(super) struct Collector {
+    run: EngineRun,
+    road: Road,
+    radius_m: [f64; 2],
+    open: [Option<LiftOff>; 2],
+    closed: [Vec<LiftOff>; 2],
+    /// Keep every column ([`Columns::All`]).
+    all: bool,
+}
+
+impl Collector {
+    /// An empty collector for a run of `steps` steps on `road`.
+    pub(super) fn new(steps: usize, road: Road, scene: &Scene, columns: Columns) -> Collector {
+        let all = columns == Columns::All;
+        let col = || Vec::with_capacity(steps + 1);
+        let opt = || Vec::with_capacity(if all { steps + 1 } else { 0 });
+        let wheel = || WheelSeries {
+            x_m: opt(),
+            rise_m: col(),
+            deflection_m: opt(),
+            force_n: opt(),
+            contact: opt(),
+            normal_force_n: opt(),
+        };
+        Collector {
+            run: EngineRun {
+                t_s: col(),
+                heave_m: col(),
+                pitch_rad: col(),
+                heave_velocity_m_s: opt(),
+                pitch_velocity_rad_s: opt(),
+                wheels: [wheel(), wheel()],
+                forward_speed_m_s: col(),
+                lift_off: Vec::new(),
+                steps: 0,
+                step_cost_us: 0.0,
+                climbed: None,
+                rear_input_start_s: 0.0,
+            },
+            road,
+            radius_m: [
+                scene.vehicle.front.wheel_radius_m,
+                scene.vehicle.rear.wheel_radius_m,
+            ],
+            open: [None, None],
+            closed: [Vec::new(), Vec::new()],
+            all,
+        }
+    }
+
+    /// Appends a sample to the columns and follows each wheel's contact.
+    pub(super) fn push(&mut self, s: &Sample) {
+        let r = &mut self.run;
+        r.t_s.push(s.t_s);
+        r.heave_m.push(s.heave_m);
+        r.pitch_rad.push(s.pitch_rad);
+        r.forward_speed_m_s.push(s.forward_speed_m_s);
+        if self.all {
+            r.heave_velocity_m_s.push(s.heave_velocity_m_s);
+            r.pitch_velocity_rad_s.push(s.pitch_velocity_rad_s);
+        }
+        for (i, axle) in AxleId::BOTH.into_iter().enumerate() {
+            let w = &s.wheels[i];
+            let c = &mut self.run.wheels[i];
+            c.rise_m.push(w.rise_m);
+            if self.all {
+                c.x_m.push(w.x_m);
+                c.deflection_m.push(w.deflection_m);
+                c.force_n.push(w.force_n);
+                c.contact.push(if w.in_contact { 1.0 } else { 0.0 });
+                c.normal_force_n.push(w.normal_force_n);
+            }
+            self.follow_contact(axle, s.t_s, w);
+        }
+    }
+
+    /// Opens, extends or closes the wheel's lift-off interval at time `t_s`.
+    fn follow_contact(&mut self, axle: AxleId, t_s: f64, w: &WheelSample) {
+        let i = axle as usize;
+        if w.in_contact {
+            if let Some(mut l) = self.open[i].take() {
+                l.end_s = t_s;
+                close(&mut self.closed[i], l);
+            }
+        } else {
+            let gap = ground::gap_m(&self.road, w.x_m, w.y_m, self.radius_m[i]).max(0.0);
+            let l = self.open[i].get_or_insert(LiftOff {
+                wheel: axle,
+                start_s: t_s,
+                end_s: t_s,
+                max_gap_m: 0.0,
+            });
+            l.max_gap_m = l.max_gap_m.max(gap);
+            l.end_s = t_s;
+        }
+    }
+
+    /// The run: closes the intervals still open and fills in the run's totals.
+    pub(super) fn finish(
+        mut self,
+        steps: usize,
+        step_cost_us: f64,
+        climbed: Option<bool>,
+        rear_input_start_s: f64,
+    ) -> EngineRun {
+        for i in 0..2 {
+            if let Some(l) = self.open[i].take() {
+                close(&mut self.closed[i], l);
+            }
+        }
+        let [front, rear] = self.closed;
+        self.run.lift_off = front.into_iter().chain(rear).collect();
+        self.run.steps = steps;
+        self.run.step_cost_us = step_cost_us;
+        self.run.climbed = climbed;
+        self.run.rear_input_start_s = rear_input_start_s;
+        self.run
+    }
+}

@@ -1,0 +1,186 @@
+//! What the engine reports: one sample of the car ([`Sample`], [`WheelSample`]), a whole
+//! run in columns ([`EngineRun`], [`WheelSeries`]) and the wheels' lift-off intervals
+//! ([`LiftOff`]).
+
+use crate::output::Table;
+use crate::series::{peak_signed, settle_time_s};
+use crate::vehicle::AxleId;
+
+/// One wheel's state at a sample.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct WheelSample {
+    /// Wheel-centre world x, m.
+    pub x_m: f64,
+    /// Wheel-centre world y (height above the flat ground), m.
+    pub y_m: f64,
+    /// Spin angle about +z since t = 0, rad (negative when rolling forward), unwrapped.
+    pub spin_rad: f64,
+    /// Wheel-centre rise from rest, m: `y_m` minus the wheel radius.
+    pub rise_m: f64,
+    /// Suspension deflection from static equilibrium along the chassis' local y, m,
+    /// positive in compression (wheel toward the body).
+    pub deflection_m: f64,
+    /// Spring-damper force of the suspension, N, positive pushing body and wheel apart; the
+    /// static load at equilibrium. From the force-based motor's impulse over the substep;
+    /// bump-stop forces are not included.
+    pub force_n: f64,
+    /// Whether the wheel touches anything: a contact impulse > 0 in the last step.
+    pub in_contact: bool,
+    /// Normal contact force on the wheel, N: the step's normal impulses over the step.
+    pub normal_force_n: f64,
+}
+
+/// The state of the car at one sample time. Index 0 of `wheels` is the front, 1 the rear.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Sample {
+    /// Time, s: k × timestep.
+    pub t_s: f64,
+    /// Heave: CG height above its static equilibrium, m, positive up.
+    pub heave_m: f64,
+    /// Pitch from static equilibrium (level), rad, positive nose up.
+    pub pitch_rad: f64,
+    /// Heave rate, m/s.
+    pub heave_velocity_m_s: f64,
+    /// Pitch rate, rad/s.
+    pub pitch_velocity_rad_s: f64,
+    /// Chassis CG world x, m.
+    pub chassis_x_m: f64,
+    /// Chassis CG world y, m.
+    pub chassis_y_m: f64,
+    /// Chassis pitch angle in the world, rad (= `pitch_rad`: equilibrium is level).
+    pub chassis_pitch_rad: f64,
+    /// Front and rear wheels.
+    pub wheels: [WheelSample; 2],
+    /// Chassis forward (x) speed, m/s.
+    pub forward_speed_m_s: f64,
+    /// Drive torque on the rear wheel about −z (forward), N·m; 0 for the rig drive.
+    pub drive_torque_nm: f64,
+}
+
+impl Sample {
+    /// The wheel of an axle.
+    pub fn wheel(&self, axle: AxleId) -> &WheelSample {
+        &self.wheels[axle as usize]
+    }
+}
+
+/// An interval in which a wheel touches nothing.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LiftOff {
+    /// Which wheel.
+    pub wheel: AxleId,
+    /// Time of the first sample without contact, s.
+    pub start_s: f64,
+    /// Time of the first sample back in contact (or the end of the run), s.
+    pub end_s: f64,
+    /// Largest distance between the wheel and the road surface in the interval, m.
+    pub max_gap_m: f64,
+}
+
+/// One wheel's time series; every column has `steps + 1` values.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct WheelSeries {
+    /// Wheel-centre world x, m.
+    pub x_m: Vec<f64>,
+    /// Wheel-centre rise from rest, m.
+    pub rise_m: Vec<f64>,
+    /// Suspension deflection, m, positive in compression.
+    pub deflection_m: Vec<f64>,
+    /// Suspension spring-damper force, N.
+    pub force_n: Vec<f64>,
+    /// Contact (1) or not (0).
+    pub contact: Vec<f64>,
+    /// Normal contact force, N.
+    pub normal_force_n: Vec<f64>,
+}
+
+/// A whole engine run. Sample k is at t = k × timestep for k = 0..=steps (the initial state
+/// included), the same times as the linear model's response.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EngineRun {
+    /// Time, s.
+    pub t_s: Vec<f64>,
+    /// Heave from static equilibrium, m.
+    pub heave_m: Vec<f64>,
+    /// Pitch from static equilibrium, rad.
+    pub pitch_rad: Vec<f64>,
+    /// Heave rate, m/s.
+    pub heave_velocity_m_s: Vec<f64>,
+    /// Pitch rate, rad/s.
+    pub pitch_velocity_rad_s: Vec<f64>,
+    /// Front (0) and rear (1) wheels.
+    pub wheels: [WheelSeries; 2],
+    /// Chassis forward speed, m/s.
+    pub forward_speed_m_s: Vec<f64>,
+    /// Lift-off intervals, in time order per wheel, front first.
+    pub lift_off: Vec<LiftOff>,
+    /// Steps taken.
+    pub steps: usize,
+    /// Wall time of the stepping loop per step, µs.
+    pub step_cost_us: f64,
+    /// For `drive = "torque"`: whether both wheels got past every obstacle; `None` for the rig.
+    pub climbed: Option<bool>,
+    /// When the rear wheel's input begins, s (0 without obstacles): the origin of
+    /// [`EngineRun::settle_time_s`], from
+    /// [`Scene::rear_input_onset_s`](crate::scene::Scene::rear_input_onset_s) so both models
+    /// measure settling from the same moment.
+    pub rear_input_start_s: f64,
+}
+
+impl EngineRun {
+    /// The series of an axle's wheel.
+    pub fn wheel(&self, axle: AxleId) -> &WheelSeries {
+        &self.wheels[axle as usize]
+    }
+
+    /// The heave of largest magnitude, signed, m (as the linear model reports it).
+    pub fn peak_heave_m(&self) -> f64 {
+        peak_signed(&self.heave_m)
+    }
+
+    /// The pitch of largest magnitude, signed, rad.
+    pub fn peak_pitch_rad(&self) -> f64 {
+        peak_signed(&self.pitch_rad)
+    }
+
+    /// Settling time after the rear wheel's input, s ([`settle_time_s`]); `None` if the run
+    /// ends unsettled.
+    pub fn settle_time_s(&self) -> Option<f64> {
+        settle_time_s(
+            &self.t_s,
+            &self.heave_m,
+            &self.pitch_rad,
+            self.rear_input_start_s,
+        )
+    }
+
+    /// Lowest forward speed, km/h.
+    pub fn min_speed_kmh(&self) -> f64 {
+        self.forward_speed_m_s
+            .iter()
+            .fold(f64::INFINITY, |m, v| m.min(*v))
+            * 3.6
+    }
+
+    /// The run as a table with units in the column names, for CSV.
+    pub fn to_table(&self) -> Table {
+        let mut t = Table::default();
+        t.push("t_s", self.t_s.clone());
+        t.push("heave_m", self.heave_m.clone());
+        t.push("pitch_rad", self.pitch_rad.clone());
+        t.push("heave_velocity_m_s", self.heave_velocity_m_s.clone());
+        t.push("pitch_velocity_rad_s", self.pitch_velocity_rad_s.clone());
+        for axle in AxleId::BOTH {
+            let w = self.wheel(axle);
+            let n = axle.name();
+            t.push(format!("{n}_x_m"), w.x_m.clone());
+            t.push(format!("{n}_rise_m"), w.rise_m.clone());
+            t.push(format!("{n}_deflection_m"), w.deflection_m.clone());
+            t.push(format!("{n}_force_n"), w.force_n.clone());
+            t.push(format!("{n}_contact"), w.contact.clone());
+            t.push(format!("{n}_normal_force_n"), w.normal_force_n.clone());
+        }
+        t.push("forward_speed_m_s", self.forward_speed_m_s.clone());
+        t
+    }
+}
