@@ -99,8 +99,26 @@ pub fn profile_m(road: &Road, s_m: f64) -> f64 {
 /// Builds the road colliders over world x in `[x_min, x_max]` with the given friction.
 /// Returns the colliders in a fixed order (level pieces, profiles, logs).
 pub fn colliders(road: &Road, x_min: f64, x_max: f64, friction: f32) -> Vec<Collider> {
-    let mut out = Vec::new();
-    // Breakpoints of the level.
+    let mut out: Vec<Collider> = level_pieces(road, x_min, x_max)
+        .into_iter()
+        .map(|(a, b, level)| level_collider(a, b, level, friction))
+        .collect();
+    out.extend(
+        road.shapes
+            .iter()
+            .filter_map(|shape| profile_collider(road, shape, friction)),
+    );
+    out.extend(
+        road.shapes
+            .iter()
+            .filter_map(|shape| log_collider(road, shape, friction)),
+    );
+    out
+}
+
+/// Where the level may change over `[x_min, x_max]`, m: the ends, steps, pothole edges, the
+/// ends of ramps and of sampled profiles; sorted, without duplicates.
+fn level_cuts(road: &Road, x_min: f64, x_max: f64) -> Vec<f64> {
     let mut cuts = vec![x_min, x_max];
     for shape in &road.shapes {
         match *shape {
@@ -129,9 +147,14 @@ pub fn colliders(road: &Road, x_min: f64, x_max: f64, friction: f32) -> Vec<Coll
     cuts.retain(|c| *c >= x_min && *c <= x_max);
     cuts.sort_by(f64::total_cmp);
     cuts.dedup();
-    // Merge neighbouring intervals of equal level.
+    cuts
+}
+
+/// The level over `[x_min, x_max]` as (start, end, level) pieces, m, neighbouring intervals
+/// of equal level merged.
+fn level_pieces(road: &Road, x_min: f64, x_max: f64) -> Vec<(f64, f64, f64)> {
     let mut pieces: Vec<(f64, f64, f64)> = Vec::new();
-    for w in cuts.windows(2) {
+    for w in level_cuts(road, x_min, x_max).windows(2) {
         let (a, b) = (w[0], w[1]);
         if b - a <= 0.0 {
             continue;
@@ -142,74 +165,80 @@ pub fn colliders(road: &Road, x_min: f64, x_max: f64, friction: f32) -> Vec<Coll
             _ => pieces.push((a, b, level)),
         }
     }
-    for (a, b, level) in pieces {
-        out.push(
-            ColliderBuilder::cuboid(
-                (0.5 * (b - a)) as f32,
-                (0.5 * LEVEL_THICKNESS_M) as f32,
-                ROAD_HALF_WIDTH_M,
-            )
+    pieces
+}
+
+/// A cuboid from `a` to `b` along the track whose top is at `level`, m.
+fn level_collider(a: f64, b: f64, level: f64, friction: f32) -> Collider {
+    ColliderBuilder::cuboid(
+        (0.5 * (b - a)) as f32,
+        (0.5 * LEVEL_THICKNESS_M) as f32,
+        ROAD_HALF_WIDTH_M,
+    )
+    .translation(Vector::new(
+        (0.5 * (a + b)) as f32,
+        (level - 0.5 * LEVEL_THICKNESS_M) as f32,
+        0.0,
+    ))
+    .friction(friction)
+    .build()
+}
+
+/// A smooth profile's heightfield over its extent, standing on the level at its start;
+/// `None` for other shapes and empty extents.
+fn profile_collider(road: &Road, shape: &Shape, friction: f32) -> Option<Collider> {
+    let (start, end) = shape.extent_s_m();
+    let smooth = matches!(
+        shape,
+        Shape::Haversine { .. }
+            | Shape::HalfSine { .. }
+            | Shape::Washboard { .. }
+            | Shape::Ramp { .. }
+            | Shape::Samples { .. }
+    );
+    if !smooth || end <= start {
+        return None;
+    }
+    let length = end - start;
+    let cells = ((length / MAX_CELL_M).ceil() as usize).clamp(MIN_CELLS, MAX_CELLS);
+    let base = level_m(road, start - 1e-9);
+    let heights = Array2::from_fn(2, cells + 1, |_, j| {
+        let s = start + length * j as f64 / cells as f64;
+        shape.height_m(s) as f32
+    });
+    Some(
+        ColliderBuilder::heightfield_with_flags(
+            heights,
+            Vector::new(length as f32, 1.0, 2.0 * ROAD_HALF_WIDTH_M),
+            HeightFieldFlags::FIX_INTERNAL_EDGES,
+        )
+        .translation(Vector::new((start + 0.5 * length) as f32, base as f32, 0.0))
+        .friction(friction)
+        .build(),
+    )
+}
+
+/// A log's cylinder lying across the track, resting on the level; `None` for other shapes.
+fn log_collider(road: &Road, shape: &Shape, friction: f32) -> Option<Collider> {
+    let Shape::Circle {
+        centre_s_m,
+        radius_m,
+    } = *shape
+    else {
+        return None;
+    };
+    let base = level_m(road, centre_s_m);
+    Some(
+        ColliderBuilder::cylinder(ROAD_HALF_WIDTH_M, radius_m as f32)
+            .rotation(Vector::new(std::f32::consts::FRAC_PI_2, 0.0, 0.0))
             .translation(Vector::new(
-                (0.5 * (a + b)) as f32,
-                (level - 0.5 * LEVEL_THICKNESS_M) as f32,
+                centre_s_m as f32,
+                (base + radius_m) as f32,
                 0.0,
             ))
             .friction(friction)
             .build(),
-        );
-    }
-    for shape in &road.shapes {
-        let (start, end) = shape.extent_s_m();
-        let smooth = matches!(
-            shape,
-            Shape::Haversine { .. }
-                | Shape::HalfSine { .. }
-                | Shape::Washboard { .. }
-                | Shape::Ramp { .. }
-                | Shape::Samples { .. }
-        );
-        if !smooth || end <= start {
-            continue;
-        }
-        let length = end - start;
-        let cells = ((length / MAX_CELL_M).ceil() as usize).clamp(MIN_CELLS, MAX_CELLS);
-        let base = level_m(road, start - 1e-9);
-        let heights = Array2::from_fn(2, cells + 1, |_, j| {
-            let s = start + length * j as f64 / cells as f64;
-            shape.height_m(s) as f32
-        });
-        out.push(
-            ColliderBuilder::heightfield_with_flags(
-                heights,
-                Vector::new(length as f32, 1.0, 2.0 * ROAD_HALF_WIDTH_M),
-                HeightFieldFlags::FIX_INTERNAL_EDGES,
-            )
-            .translation(Vector::new((start + 0.5 * length) as f32, base as f32, 0.0))
-            .friction(friction)
-            .build(),
-        );
-    }
-    for shape in &road.shapes {
-        if let Shape::Circle {
-            centre_s_m,
-            radius_m,
-        } = *shape
-        {
-            let base = level_m(road, centre_s_m);
-            out.push(
-                ColliderBuilder::cylinder(ROAD_HALF_WIDTH_M, radius_m as f32)
-                    .rotation(Vector::new(std::f32::consts::FRAC_PI_2, 0.0, 0.0))
-                    .translation(Vector::new(
-                        centre_s_m as f32,
-                        (base + radius_m) as f32,
-                        0.0,
-                    ))
-                    .friction(friction)
-                    .build(),
-            );
-        }
-    }
-    out
+    )
 }
 
 /// Shortest distance, m, between a wheel (circle of `radius_m` centred at world (`x_m`, `y_m`))
