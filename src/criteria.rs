@@ -71,11 +71,8 @@ pub const RIDE_BANDS_HZ: [(&str, Option<f64>, Option<f64>); 4] = [
 /// Every design check for a vehicle and its modes (from [`crate::linear::modes()`]).
 pub fn evaluate(v: &Vehicle, modes: &[Mode]) -> Vec<Criterion> {
     let mut out = Vec::new();
-    for m in modes {
-        let kind = match m.kind {
-            ModeKind::Bounce => "bounce",
-            ModeKind::Pitch => "pitch",
-        };
+    for m in modes.iter().filter(|m| m.kind.is_body()) {
+        let kind = m.kind.name();
         for (label, min, max) in RIDE_BANDS_HZ {
             out.push(Criterion::new(
                 format!("{kind} frequency {label}"),
@@ -100,7 +97,7 @@ pub fn evaluate(v: &Vehicle, modes: &[Mode]) -> Vec<Criterion> {
     }
     out.push(Criterion::new(
         "rear stiffness / front stiffness >= 1.3 (paper's wording)",
-        v.rear.stiffness_n_per_m / v.front.stiffness_n_per_m,
+        v.rear.equivalent_stiffness_n_per_m() / v.front.equivalent_stiffness_n_per_m(),
         Some(1.3),
         None,
         "1",

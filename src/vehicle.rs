@@ -44,23 +44,66 @@ impl AxleId {
     }
 }
 
-/// One axle: its equivalent (tyre + spring) stiffness, damper and wheel.
+/// One axle: its suspension spring and damper, its wheel, and for a 4-DOF car its tyre and
+/// unsprung mass.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Axle {
     /// Distance from the CG along the body, m (> 0), measured positive both ways.
     pub cg_distance_m: f64,
-    /// Equivalent tyre + spring stiffness k, N/m (> 0).
+    /// The suspension spring k between body and wheel centre, N/m (> 0): the wheel rate of a
+    /// 4-DOF axle, or for the paper's rigid wheel (no [`Tyre`]) its equivalent tyre + spring
+    /// stiffness.
     pub stiffness_n_per_m: f64,
-    /// Damping coefficient c, N·s/m (>= 0).
+    /// Damping coefficient c at the wheel, N·s/m (>= 0).
     pub damping_ns_per_m: f64,
     /// Wheel radius, m (> 0). Default 0.29.
     pub wheel_radius_m: f64,
-    /// Wheel (unsprung) mass, kg (> 0), engine only. Default 2.0.
+    /// Mass of the paper's rigid wheel, kg (> 0), engine only; unused with a [`Tyre`].
+    /// Default 2.0.
     pub wheel_mass_kg: f64,
     /// Compression travel before the bump stop, m from static equilibrium (engine). Default: none.
     pub bump_travel_m: Option<f64>,
     /// Extension travel before the rebound stop, m from static equilibrium (engine). Default: none.
     pub rebound_travel_m: Option<f64>,
+    /// The tyre and unsprung mass of a 4-DOF axle; `None` for the paper's rigid wheel, whose
+    /// tyre is folded into the equivalent `stiffness_n_per_m`.
+    pub tyre: Option<Tyre>,
+}
+
+/// The tyre and unsprung mass of a 4-DOF axle: the unsprung mass rides on a radial
+/// spring-damper to the road, which can only push.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tyre {
+    /// Unsprung mass of the axle (wheel, hub, upright, brake), kg (> 0).
+    pub unsprung_mass_kg: f64,
+    /// Radial tyre stiffness k_t, N/m (> 0).
+    pub stiffness_n_per_m: f64,
+    /// Radial tyre damping c_t, N·s/m (>= 0). Default 0.
+    pub damping_ns_per_m: f64,
+    /// Tyre deflection at which the rim strikes, m (> 0). Default a quarter of the wheel
+    /// radius ([`DEFAULT_MAX_DEFLECTION_SHARE`]).
+    pub max_deflection_m: f64,
+}
+
+/// Default rim-strike deflection as a share of the wheel radius. A Baja tyre (23×7-10) has
+/// a section height of about 0.57 r; a tyre's carcass bottoms near half its section height.
+pub const DEFAULT_MAX_DEFLECTION_SHARE: f64 = 0.25;
+
+/// Stiffness of two springs in series, N/m: 1/(1/a + 1/b).
+pub fn series_stiffness_n_per_m(a: f64, b: f64) -> f64 {
+    a * b / (a + b)
+}
+
+impl Axle {
+    /// The paper's equivalent stiffness of the axle, N/m: the suspension spring in series
+    /// with the tyre, or the spring itself for a rigid wheel. Eq. 7 and the ride frequencies
+    /// use it.
+    pub fn equivalent_stiffness_n_per_m(&self) -> f64 {
+        match &self.tyre {
+            None => self.stiffness_n_per_m,
+            Some(t) => series_stiffness_n_per_m(self.stiffness_n_per_m, t.stiffness_n_per_m),
+        }
+    }
 }
 
 impl Vehicle {
@@ -95,22 +138,36 @@ impl Vehicle {
         self.mass_kg * GRAVITY_M_S2 * other / self.wheelbase_m()
     }
 
-    /// Static deflection (sag) of the axle's equivalent spring, m.
+    /// Static deflection (sag) of the axle's equivalent spring under the sprung load, m.
     pub fn static_sag_m(&self, id: AxleId) -> f64 {
-        self.static_load_n(id) / self.axle(id).stiffness_n_per_m
+        self.static_load_n(id) / self.axle(id).equivalent_stiffness_n_per_m()
     }
 
-    /// The paper's eq. 7 damping ratio of the axle: ζ = c / sqrt(4·k·M/2).
+    /// Static load on the axle's tyre, N: the sprung share plus the unsprung weight (for a
+    /// rigid wheel, the sprung share alone, as the linear model sees it).
+    pub fn static_tyre_load_n(&self, id: AxleId) -> f64 {
+        let unsprung = self.axle(id).tyre.map_or(0.0, |t| t.unsprung_mass_kg);
+        self.static_load_n(id) + unsprung * GRAVITY_M_S2
+    }
+
+    /// Whether the car has tyres and unsprung masses (the 4-DOF half car).
+    pub fn has_tyres(&self) -> bool {
+        self.front.tyre.is_some() && self.rear.tyre.is_some()
+    }
+
+    /// The paper's eq. 7 damping ratio of the axle: ζ = c / sqrt(4·k·M/2), k the equivalent
+    /// stiffness.
     pub fn damping_ratio(&self, id: AxleId) -> f64 {
         let a = self.axle(id);
-        a.damping_ns_per_m / eq7_critical_damping(a.stiffness_n_per_m, self.mass_kg)
+        a.damping_ns_per_m / eq7_critical_damping(a.equivalent_stiffness_n_per_m(), self.mass_kg)
     }
 
-    /// Ride frequency of the axle, Hz: sqrt(k / m_axle) / 2π with m_axle the static share of
-    /// the sprung mass.
+    /// Ride frequency of the axle, Hz: sqrt(k / m_axle) / 2π with k the equivalent stiffness
+    /// and m_axle the static share of the sprung mass.
     pub fn ride_frequency_hz(&self, id: AxleId) -> f64 {
         let m_axle = self.static_load_n(id) / GRAVITY_M_S2;
-        (self.axle(id).stiffness_n_per_m / m_axle).sqrt() / std::f64::consts::TAU
+        let k = self.axle(id).equivalent_stiffness_n_per_m();
+        (k / m_axle).sqrt() / std::f64::consts::TAU
     }
 
     /// The same car seen from behind: front and rear swapped. Used to check that results

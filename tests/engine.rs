@@ -133,7 +133,10 @@ fn ring_down(run: &EngineRun, v: &halfcar::Vehicle) -> Vec<(halfcar::linear::Mod
             assert!(crossings.len() > 10, "{} crossings", crossings.len());
             let span = crossings.last().unwrap() - crossings[0];
             let f = (crossings.len() - 1) as f64 / (2.0 * span);
-            (mode, f, (f - mode.frequency_hz) / mode.frequency_hz)
+            {
+                let e = (f - mode.frequency_hz) / mode.frequency_hz;
+                (mode, f, e)
+            }
         })
         .collect()
 }

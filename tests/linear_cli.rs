@@ -122,7 +122,9 @@ fn frf_csv_and_json() {
     assert_eq!(
         lines.next().unwrap(),
         "frequency_hz,heave_gain_m_per_m,heave_phase_deg,pitch_gain_rad_per_m,\
-         pitch_phase_deg,seat_acceleration_gain_m_s2_per_m,seat_acceleration_phase_deg"
+         pitch_phase_deg,seat_acceleration_gain_m_s2_per_m,seat_acceleration_phase_deg,\
+         front_travel_gain_m_per_m,front_tyre_load_gain_n_per_m,\
+         rear_travel_gain_m_per_m,rear_tyre_load_gain_n_per_m"
     );
     let rows: Vec<Vec<f64>> = lines
         .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())

@@ -194,11 +194,14 @@ fn modal_solution(v: &Vehicle, x0: Vector4<f64>, t: f64) -> [f64; 6] {
     );
     let mut lams = Vec::new();
     let mut vecs = Matrix4::<Complex<f64>>::zeros();
-    for (i, d) in modes.iter().flat_map(|d| [*d, *d]).enumerate() {
-        let (lam, phi) = if i % 2 == 0 {
-            (d.eigenvalue, d.shape)
+    for (i, d) in modes.iter().flat_map(|d| [d, d]).enumerate() {
+        let (lam, phi): (_, Vec<Complex<f64>>) = if i % 2 == 0 {
+            (d.eigenvalue, d.shape.clone())
         } else {
-            (d.eigenvalue.conj(), d.shape.map(|c| c.conj()))
+            (
+                d.eigenvalue.conj(),
+                d.shape.iter().map(|c| c.conj()).collect(),
+            )
         };
         vecs[(0, i)] = phi[0];
         vecs[(1, i)] = phi[1];

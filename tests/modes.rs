@@ -17,6 +17,7 @@ fn axle(l: f64, k: f64, c: f64) -> Axle {
         wheel_mass_kg: 2.0,
         bump_travel_m: None,
         rebound_travel_m: None,
+        tyre: None,
     }
 }
 

@@ -123,7 +123,7 @@ pub fn run(args: Args) -> Result<()> {
     Ok(())
 }
 
-/// The `--json` interface. First keys as the issue fixes them; add keys, never rename.
+/// The `--json` interface (`docs/json.md`): the first keys are fixed; add keys, never rename.
 pub fn to_json(c: &Comparison) -> serde_json::Value {
     let m = &c.metrics;
     json!({

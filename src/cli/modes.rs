@@ -43,19 +43,21 @@ pub fn run(args: Args) -> Result<()> {
         return Ok(());
     }
     println!("{}\n", scene.name());
+    let w = modes
+        .iter()
+        .map(|m| m.kind.name().len())
+        .max()
+        .unwrap_or(0)
+        .max(7);
     println!(
-        "{:<7} {:>9} {:>12} {:>9} {:>11} {:>16}",
+        "{:<w$} {:>9} {:>12} {:>9} {:>11} {:>16}",
         "mode", "f_n (Hz)", "f_damped (Hz)", "zeta", "Y/Θ (m)", "centre x (m)"
     );
     for m in &modes {
-        let kind = match m.kind {
-            modes::ModeKind::Bounce => "bounce",
-            modes::ModeKind::Pitch => "pitch",
-        };
         let place = if m.node_x_m >= 0.0 { "ahead" } else { "behind" };
         println!(
-            "{:<7} {:>9.3} {:>12.3} {:>9.3} {:>11.3} {:>8.3} {}",
-            kind,
+            "{:<w$} {:>9.3} {:>12.3} {:>9.3} {:>11.3} {:>8.3} {}",
+            m.kind.name(),
             m.frequency_hz,
             m.damped_frequency_hz,
             m.damping_ratio,

@@ -7,17 +7,21 @@
 //! Q(ω) = (K − ω²M + jωC)⁻¹ (B_k + jωB_c) (1, e^{−jωτ})ᵀ · Y
 //! ```
 //!
-//! in the project axes (y up, θ nose up). The seat (body point at x) accelerates
-//! −ω²(Y_q + x·Θ). Where e^{−jωτ} = −1 (f = (2n+1)·V/(2L)) the two wheel inputs cancel in
+//! in the project axes (y up, θ nose up); for a car with tyres Q also holds the wheel-centre
+//! heights. The seat (body point at x) accelerates −ω²(Y_q + x·Θ). Per axle, the three
+//! classic ride quantities: body (seat) acceleration for comfort, suspension travel (wheel
+//! centre relative to the body) for working space, and the dynamic tyre load for road
+//! holding (for the paper's rigid wheel, the suspension force it passes to the road). Where e^{−jωτ} = −1 (f = (2n+1)·V/(2L)) the two wheel inputs cancel in
 //! heave as far as the axles are alike, and where e^{−jωτ} = 1 (f = n·V/L) they cancel in
 //! pitch: the wheelbase-filtering notches. At ω = 0, Q = K⁻¹B_k(1, 1) = (1, 0): a constant
 //! road height lifts the body by that height without pitch.
 
-use super::model::Matrices;
+use super::dims::{ComplexSolve, Size};
+use super::model::{HalfCarMatrices, Matrices, Matrices4};
 use crate::output::Table;
 use crate::scene::Scene;
-use crate::vehicle::Vehicle;
-use nalgebra::{Complex, Matrix2, Vector2};
+use crate::vehicle::{AxleId, Vehicle};
+use nalgebra::{Complex, SMatrix, Vector2};
 use std::f64::consts::TAU;
 
 /// Default lowest frequency of [`frf_scene`], Hz.
@@ -57,35 +61,91 @@ pub struct Transfer {
     pub pitch: Complex<f64>,
     /// Seat vertical acceleration per road height, (m/s²)/m.
     pub seat_acceleration: Complex<f64>,
+    /// Suspension travel (compression) per road height, front and rear, m/m.
+    pub travel: [Complex<f64>; 2],
+    /// Dynamic tyre load per road height, front and rear, N/m.
+    pub tyre_load: [Complex<f64>; 2],
+}
+
+/// The matrices of a vehicle, 2-DOF or with tyres.
+enum Model {
+    Rigid(Matrices),
+    Tyred(Box<Matrices4>),
+}
+
+impl Model {
+    fn of(v: &Vehicle) -> Model {
+        Matrices4::new(v).map_or_else(
+            || Model::Rigid(Matrices::new(v)),
+            |m| Model::Tyred(Box::new(m)),
+        )
+    }
+
+    fn transfer(&self, v: &Vehicle, delay_s: f64, frequency_hz: f64) -> Transfer {
+        match self {
+            Model::Rigid(m) => transfer_with(m, v, delay_s, frequency_hz),
+            Model::Tyred(m) => transfer_with(m, v, delay_s, frequency_hz),
+        }
+    }
 }
 
 /// The transfer of `vehicle` at `frequency_hz` (≥ 0) with the rear input `delay_s` behind the
 /// front.
 pub fn transfer(vehicle: &Vehicle, delay_s: f64, frequency_hz: f64) -> Transfer {
-    let m = Matrices::new(vehicle);
-    transfer_with(&m, vehicle.seat_x_m, delay_s, frequency_hz)
+    Model::of(vehicle).transfer(vehicle, delay_s, frequency_hz)
 }
 
-fn transfer_with(m: &Matrices, seat_x_m: f64, delay_s: f64, frequency_hz: f64) -> Transfer {
+fn transfer_with<const N: usize>(
+    m: &HalfCarMatrices<N>,
+    v: &Vehicle,
+    delay_s: f64,
+    frequency_hz: f64,
+) -> Transfer
+where
+    Size: ComplexSolve<N>,
+{
     let w = TAU * frequency_hz;
-    let c = |re: Matrix2<f64>, im: Matrix2<f64>| {
+    let c = |re: SMatrix<f64, N, N>, im: SMatrix<f64, N, N>| {
         re.map(|v| Complex::new(v, 0.0)) + im.map(|v| Complex::new(0.0, v))
     };
     let dynamic = c(m.stiffness - m.mass * (w * w), m.damping * w);
-    let input = c(m.input_stiffness, m.input_damping * w);
+    let input = m.input_stiffness.map(|v| Complex::new(v, 0.0))
+        + m.input_damping.map(|v| Complex::new(0.0, v * w));
     let wheels = Vector2::new(
         Complex::new(1.0, 0.0),
         Complex::from_polar(1.0, -w * delay_s),
     );
-    let q = dynamic
-        .lu()
-        .solve(&(input * wheels))
+    let q = Size::solve(dynamic, input * wheels)
         .expect("K − ω²M + jωC is regular for a damped or stiff half car");
+    let jw = Complex::new(0.0, w);
+    let per_axle = |i: usize| {
+        let id = AxleId::BOTH[i];
+        let a = v.axle(id);
+        let body = q[0] + q[1] * v.axle_x_m(id);
+        match a.tyre {
+            // The rigid wheel is the road: its travel is road − body, and the road carries
+            // the suspension force.
+            None => {
+                let travel = wheels[i] - body;
+                (
+                    travel,
+                    travel * (jw * a.damping_ns_per_m + a.stiffness_n_per_m),
+                )
+            }
+            Some(t) => (
+                q[2 + i] - body,
+                (wheels[i] - q[2 + i]) * (jw * t.damping_ns_per_m + t.stiffness_n_per_m),
+            ),
+        }
+    };
+    let (front, rear) = (per_axle(0), per_axle(1));
     Transfer {
         frequency_hz,
         heave: q[0],
         pitch: q[1],
-        seat_acceleration: (q[0] + q[1] * seat_x_m) * (-w * w),
+        seat_acceleration: (q[0] + q[1] * v.seat_x_m) * (-w * w),
+        travel: [front.0, rear.0],
+        tyre_load: [front.1, rear.1],
     }
 }
 
@@ -121,12 +181,12 @@ pub fn log_space(min_hz: f64, max_hz: f64, points: usize) -> Result<Vec<f64>, Fr
 /// The frequency response of `vehicle` at `frequencies_hz` with the rear input `delay_s`
 /// behind the front.
 pub fn frf(vehicle: &Vehicle, delay_s: f64, frequencies_hz: &[f64]) -> FrequencyResponse {
-    let m = Matrices::new(vehicle);
+    let m = Model::of(vehicle);
     FrequencyResponse {
         delay_s,
         points: frequencies_hz
             .iter()
-            .map(|&f| transfer_with(&m, vehicle.seat_x_m, delay_s, f))
+            .map(|&f| m.transfer(vehicle, delay_s, f))
             .collect(),
     }
 }
@@ -175,6 +235,22 @@ impl FrequencyResponse {
             .collect()
     }
 
+    /// |suspension travel| per road height of an axle, m/m.
+    pub fn travel_gain(&self, axle: AxleId) -> Vec<f64> {
+        self.points
+            .iter()
+            .map(|p| p.travel[axle as usize].norm())
+            .collect()
+    }
+
+    /// |dynamic tyre load| per road height of an axle, N/m.
+    pub fn tyre_load_gain_n_per_m(&self, axle: AxleId) -> Vec<f64> {
+        self.points
+            .iter()
+            .map(|p| p.tyre_load[axle as usize].norm())
+            .collect()
+    }
+
     /// Magnitudes and phases (degrees, in (−180, 180]) as a table with units in the names.
     pub fn to_table(&self) -> Table {
         let mut t = Table::default();
@@ -200,6 +276,14 @@ impl FrequencyResponse {
                 .map(|p| phase_deg(p.seat_acceleration))
                 .collect(),
         );
+        for axle in AxleId::BOTH {
+            let n = axle.name();
+            t.push(format!("{n}_travel_gain_m_per_m"), self.travel_gain(axle));
+            t.push(
+                format!("{n}_tyre_load_gain_n_per_m"),
+                self.tyre_load_gain_n_per_m(axle),
+            );
+        }
         t
     }
 }

@@ -1,15 +1,22 @@
-//! The analytic 2-DOF half-car model (heave + pitch), f64 throughout.
+//! The analytic half-car model, f64 throughout: the paper's 2-DOF car (heave + pitch) and
+//! the 4-DOF car with unsprung masses and tyres.
 //!
 //! - [`model`]: mass, damping, stiffness and input matrices;
 //! - [`mod@modes`]: undamped modes (generalized symmetric eigenproblem), oscillation centres,
-//!   bounce/pitch classification, damped modes from the state matrix;
-//! - [`response`]: exact time response to wheel inputs (matrix exponential);
+//!   bounce/pitch/wheel-hop classification, damped modes from the state matrix;
+//! - [`discrete`]: the exact discretization (matrix exponential) and its recurrence;
+//! - [`response`]: the time response to road inputs ([`inputs`]) and its outputs;
 //! - [`frf`]: frequency response with the wheelbase delay.
 
+mod dims;
+pub mod discrete;
 pub mod frf;
+pub mod inputs;
 pub mod model;
 pub mod modes;
 pub mod response;
+mod tyred;
 
-pub use model::Matrices;
+pub use discrete::{Discretization, Discretization4};
+pub use model::{Matrices, Matrices4};
 pub use modes::{modes, Mode, ModeKind};

@@ -1,26 +1,50 @@
-//! Natural frequencies, mode shapes, oscillation centres and damped modes.
+//! Natural frequencies, mode shapes, oscillation centres and damped modes, for the 2-DOF and
+//! the 4-DOF car alike.
 
-use super::model::Matrices;
+use super::dims::{Eigenvalues, Size, SymmetricEigen};
+use super::model::{HalfCarMatrices, Matrices, Matrices4};
 use crate::vehicle::Vehicle;
-use nalgebra::{Complex, Matrix2, Vector2};
+use nalgebra::{Complex, SMatrix, SVector};
 use serde::Serialize;
 use std::f64::consts::TAU;
 
-/// Bounce or pitch, by Gillespie's rule: a mode whose oscillation centre lies outside the
-/// wheelbase is bounce, inside is pitch.
+/// What moves in a mode. Body modes are bounce or pitch by Gillespie's rule: a mode whose
+/// oscillation centre lies outside the wheelbase is bounce, inside is pitch. A 4-DOF car's
+/// other two modes are wheel hop, named by the wheel that holds most of the kinetic energy.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
+#[serde(rename_all = "snake_case")]
 pub enum ModeKind {
-    /// Centre outside the wheelbase.
+    /// Body mode, centre outside the wheelbase.
     Bounce,
-    /// Centre inside the wheelbase.
+    /// Body mode, centre inside the wheelbase.
     Pitch,
+    /// The front unsprung mass on its tyre.
+    FrontWheelHop,
+    /// The rear unsprung mass on its tyre.
+    RearWheelHop,
+}
+
+impl ModeKind {
+    /// `bounce`, `pitch`, `front_wheel_hop` or `rear_wheel_hop`, as in JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            ModeKind::Bounce => "bounce",
+            ModeKind::Pitch => "pitch",
+            ModeKind::FrontWheelHop => "front_wheel_hop",
+            ModeKind::RearWheelHop => "rear_wheel_hop",
+        }
+    }
+
+    /// Whether the body moves in it (bounce or pitch).
+    pub fn is_body(self) -> bool {
+        matches!(self, ModeKind::Bounce | ModeKind::Pitch)
+    }
 }
 
 /// One vibration mode of the half car.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Mode {
-    /// Bounce or pitch.
+    /// Bounce, pitch or wheel hop.
     pub kind: ModeKind,
     /// Undamped natural frequency, Hz.
     pub frequency_hz: f64,
@@ -30,36 +54,45 @@ pub struct Mode {
     pub damping_ratio: f64,
     /// Y/Θ of the undamped mode shape, m (= −`node_x_m`); ±∞ for pure heave.
     pub amplitude_ratio_m: f64,
-    /// Oscillation centre, m forward of the CG (negative = behind), where y + xθ = 0.
+    /// Oscillation centre of the body, m forward of the CG (negative = behind), where
+    /// y + xθ = 0.
     pub node_x_m: f64,
     /// Undamped natural circular frequency, rad/s.
     pub omega_rad_s: f64,
-    /// Mode shape (Y, Θ), normalized to unit modal mass (vᵀ M v = 1).
+    /// Mode shape: (Y, Θ) or (Y, Θ, Y_f, Y_r), normalized to unit modal mass (vᵀ M v = 1).
     #[serde(skip)]
-    pub shape: Vector2<f64>,
+    pub shape: Vec<f64>,
+    /// Share of the mode's kinetic energy in the body, the front and the rear unsprung mass
+    /// (sums to 1; the wheels' shares are 0 for the 2-DOF car).
+    #[serde(skip)]
+    pub energy_share: [f64; 3],
 }
 
 /// Undamped generalized eigenproblem K v = ω² M v, solved through the symmetric matrix
 /// M^{-1/2} K M^{-1/2}. Returns (ω² ascending, M-normalized shapes as columns).
-pub fn undamped_eigen(m: &Matrices) -> (Vector2<f64>, Matrix2<f64>) {
-    let m_half_inv = Matrix2::new(
-        1.0 / m.mass[(0, 0)].sqrt(),
-        0.0,
-        0.0,
-        1.0 / m.mass[(1, 1)].sqrt(),
-    );
+pub fn undamped_eigen<const N: usize>(
+    m: &HalfCarMatrices<N>,
+) -> (SVector<f64, N>, SMatrix<f64, N, N>)
+where
+    Size: SymmetricEigen<N>,
+{
+    let m_half_inv: SMatrix<f64, N, N> = SMatrix::from_fn(|i, j| {
+        if i == j {
+            1.0 / m.mass[(i, i)].sqrt()
+        } else {
+            0.0
+        }
+    });
     let sym = m_half_inv * m.stiffness * m_half_inv;
     let sym = (sym + sym.transpose()) * 0.5;
-    let eig = sym.symmetric_eigen();
-    let mut order = [0usize, 1];
-    order.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
-    let values = Vector2::new(eig.eigenvalues[order[0]], eig.eigenvalues[order[1]]);
-    let mut shapes = Matrix2::zeros();
+    let (eigenvalues, eigenvectors) = Size::symmetric_eigen(sym);
+    let mut order: [usize; N] = std::array::from_fn(|i| i);
+    order.sort_by(|&a, &b| eigenvalues[a].total_cmp(&eigenvalues[b]));
+    let values = SVector::from_fn(|i, _| eigenvalues[order[i]]);
+    let mut shapes = SMatrix::<f64, N, N>::zeros();
     for (col, &i) in order.iter().enumerate() {
-        let mut v = m_half_inv * eig.eigenvectors.column(i);
-        // Sign convention: positive pitch component (or heave when pitch is zero).
-        let lead = if v[1].abs() > 1e-12 { v[1] } else { v[0] };
-        if lead < 0.0 {
+        let mut v = m_half_inv * eigenvectors.column(i);
+        if lead(&v) < 0.0 {
             v = -v;
         }
         shapes.set_column(col, &v);
@@ -67,13 +100,26 @@ pub fn undamped_eigen(m: &Matrices) -> (Vector2<f64>, Matrix2<f64>) {
     (values, shapes)
 }
 
+/// The component whose sign fixes a shape's sign: the pitch (or the heave when the pitch is
+/// zero); for a shape the wheels dominate, the larger wheel's.
+fn lead<const N: usize>(v: &SVector<f64, N>) -> f64 {
+    let body = if v[1].abs() > 1e-12 { v[1] } else { v[0] };
+    if N == 4 {
+        let wheel = if v[2].abs() >= v[3].abs() { v[2] } else { v[3] };
+        if wheel.abs() > body.abs().max(v[0].abs()) {
+            return wheel;
+        }
+    }
+    body
+}
+
 /// A damped mode: one eigenvalue λ of the state matrix with Im λ >= 0.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct DampedMode {
     /// The eigenvalue, 1/s.
     pub eigenvalue: Complex<f64>,
-    /// Displacement part (Y, Θ) of its eigenvector.
-    pub shape: Vector2<Complex<f64>>,
+    /// Displacement part of its eigenvector: (Y, Θ) or (Y, Θ, Y_f, Y_r).
+    pub shape: Vec<Complex<f64>>,
 }
 
 impl DampedMode {
@@ -91,89 +137,148 @@ impl DampedMode {
     }
 }
 
+/// Q(λ) = λ²M + λC + K, the pencil whose null vector is a damped mode's shape.
+fn pencil<const N: usize>(
+    m: &HalfCarMatrices<N>,
+    lam: Complex<f64>,
+) -> SMatrix<Complex<f64>, N, N> {
+    SMatrix::from_fn(|i, j| {
+        lam * lam * m.mass[(i, j)] + lam * m.damping[(i, j)] + m.stiffness[(i, j)]
+    })
+}
+
+/// The null vector of the singular pencil Q(λ). For 2×2, from its row of larger norm (a, b):
+/// (−b, a); larger, the right singular vector of its smallest singular value.
+fn null_vector<const N: usize>(q: &SMatrix<Complex<f64>, N, N>) -> Vec<Complex<f64>> {
+    if N == 2 {
+        let row_norm = |r: usize| q[(r, 0)].norm() + q[(r, 1)].norm();
+        let r = if row_norm(0) >= row_norm(1) { 0 } else { 1 };
+        return vec![-q[(r, 1)], q[(r, 0)]];
+    }
+    let q = nalgebra::DMatrix::from_fn(N, N, |i, j| q[(i, j)]);
+    let svd = q.svd(false, true);
+    let v_t = svd.v_t.expect("the SVD was asked for V^H");
+    let k = (0..N)
+        .min_by(|&a, &b| svd.singular_values[a].total_cmp(&svd.singular_values[b]))
+        .unwrap_or(0);
+    (0..N).map(|j| v_t[(k, j)].conj()).collect()
+}
+
 /// Roots of det(λ²M + λC + K) = 0, the damped modes, one per conjugate pair (Im λ >= 0),
 /// sorted by |λ|. Overdamped pairs give two real roots; both are returned.
-pub fn damped_modes(m: &Matrices) -> Vec<DampedMode> {
-    let eigenvalues = m.state_matrix().complex_eigenvalues();
+pub fn damped_modes_of<const N: usize, const S: usize>(m: &HalfCarMatrices<N>) -> Vec<DampedMode>
+where
+    Size: Eigenvalues<S>,
+{
+    let eigenvalues = Size::eigenvalues(m.state_matrix_of::<S>());
     let mut modes: Vec<DampedMode> = eigenvalues
         .iter()
         .filter(|l| l.im >= -1e-12)
         .map(|&l| {
             let lam = Complex::new(l.re, l.im.max(0.0));
-            let q = |i: usize, j: usize| {
-                lam * lam * m.mass[(i, j)] + lam * m.damping[(i, j)] + m.stiffness[(i, j)]
-            };
-            // Null vector of the singular 2×2 pencil Q(λ) = λ²M + λC + K, from its row of
-            // larger norm (a, b): (−b, a). The other row is (numerically) parallel to it.
-            let row0 = (q(0, 0), q(0, 1));
-            let row1 = (q(1, 0), q(1, 1));
-            let (a, b) = if row0.0.norm() + row0.1.norm() >= row1.0.norm() + row1.1.norm() {
-                row0
-            } else {
-                row1
-            };
-            let shape = Vector2::new(-b, a);
             DampedMode {
                 eigenvalue: lam,
-                shape,
+                shape: null_vector(&pencil(m, lam)),
             }
         })
         .collect();
-    // A real conjugate pair appears twice when Im λ is exactly zero for one of a complex
-    // pair; keep the distinct ones.
     modes.sort_by(|a, b| a.natural_rad_s().total_cmp(&b.natural_rad_s()));
     modes
 }
 
+/// The damped modes of the paper's 2-DOF car.
+pub fn damped_modes(m: &Matrices) -> Vec<DampedMode> {
+    damped_modes_of::<2, 4>(m)
+}
+
 /// Modal assurance criterion of a real and a complex shape, 0..1.
-fn mac(real: &Vector2<f64>, complex: &Vector2<Complex<f64>>) -> f64 {
-    let dot = complex[0] * real[0] + complex[1] * real[1];
-    let nr = real.norm_squared();
-    let nc = complex[0].norm_sqr() + complex[1].norm_sqr();
+fn mac(real: &[f64], complex: &[Complex<f64>]) -> f64 {
+    let dot = real
+        .iter()
+        .zip(complex)
+        .fold(Complex::new(0.0, 0.0), |acc, (r, c)| acc + c * *r);
+    let nr: f64 = real.iter().map(|r| r * r).sum();
+    let nc: f64 = complex.iter().map(|c| c.norm_sqr()).sum();
     dot.norm_sqr() / (nr * nc)
 }
 
-/// The two modes of the vehicle, sorted by undamped frequency, each paired with the damped
-/// mode whose shape it resembles most (modal assurance criterion).
-pub fn modes(v: &Vehicle) -> Vec<Mode> {
-    let m = Matrices::new(v);
-    let (omega2, shapes) = undamped_eigen(&m);
-    let damped: Vec<DampedMode> = damped_modes(&m)
+/// For each undamped shape, the damped mode paired with it (or none), maximizing the total
+/// MAC over all one-to-one pairings; ties keep the earlier pairing.
+fn pair(shapes: &[Vec<f64>], damped: &[DampedMode]) -> Vec<Option<usize>> {
+    let n = shapes.len();
+    let mut best: (f64, Vec<Option<usize>>) = (f64::NEG_INFINITY, vec![None; n]);
+    let mut assign = vec![None; n];
+    fn go(
+        d: usize,
+        shapes: &[Vec<f64>],
+        damped: &[DampedMode],
+        assign: &mut Vec<Option<usize>>,
+        best: &mut (f64, Vec<Option<usize>>),
+    ) {
+        if d == damped.len() {
+            let total = (0..damped.len()).fold(0.0, |acc, j| {
+                let i = assign.iter().position(|a| *a == Some(j)).expect("assigned");
+                acc + mac(&shapes[i], &damped[j].shape)
+            });
+            if total > best.0 {
+                *best = (total, assign.clone());
+            }
+            return;
+        }
+        for i in 0..shapes.len() {
+            if assign[i].is_none() {
+                assign[i] = Some(d);
+                go(d + 1, shapes, damped, assign, best);
+                assign[i] = None;
+            }
+        }
+    }
+    if damped.len() <= n {
+        go(0, shapes, damped, &mut assign, &mut best);
+    }
+    best.1
+}
+
+/// Kinetic-energy shares (body, front wheel, rear wheel) of an M-normalized shape.
+fn energy_share<const N: usize>(m: &HalfCarMatrices<N>, v: &[f64]) -> [f64; 3] {
+    let e: Vec<f64> = (0..N).map(|i| m.mass[(i, i)] * v[i] * v[i]).collect();
+    let total: f64 = e.iter().sum();
+    if N == 4 {
+        [(e[0] + e[1]) / total, e[2] / total, e[3] / total]
+    } else {
+        [1.0, 0.0, 0.0]
+    }
+}
+
+/// The modes of a car given its matrices: sorted by undamped frequency, each paired with the
+/// damped mode whose shape it resembles most.
+fn modes_of<const N: usize, const S: usize>(m: &HalfCarMatrices<N>, v: &Vehicle) -> Vec<Mode>
+where
+    Size: SymmetricEigen<N> + Eigenvalues<S>,
+{
+    let (omega2, shapes) = undamped_eigen(m);
+    let damped: Vec<DampedMode> = damped_modes_of::<N, S>(m)
         .into_iter()
         .filter(|d| d.eigenvalue.im > 0.0)
         .collect();
+    let cols: Vec<Vec<f64>> = (0..N)
+        .map(|i| shapes.column(i).iter().copied().collect())
+        .collect();
+    let pairing = pair(&cols, &damped);
     let (lf, lr) = (v.front.cg_distance_m, v.rear.cg_distance_m);
-    let shape_cols: [Vector2<f64>; 2] = [shapes.column(0).into(), shapes.column(1).into()];
-    // Pair undamped mode i with damped mode p[i] maximizing total MAC.
-    let pairing: [Option<usize>; 2] = match damped.len() {
-        0 => [None, None],
-        1 => {
-            let first =
-                mac(&shape_cols[0], &damped[0].shape) >= mac(&shape_cols[1], &damped[0].shape);
-            if first {
-                [Some(0), None]
-            } else {
-                [None, Some(0)]
-            }
-        }
-        _ => {
-            let straight =
-                mac(&shape_cols[0], &damped[0].shape) + mac(&shape_cols[1], &damped[1].shape);
-            let crossed =
-                mac(&shape_cols[0], &damped[1].shape) + mac(&shape_cols[1], &damped[0].shape);
-            if straight >= crossed {
-                [Some(0), Some(1)]
-            } else {
-                [Some(1), Some(0)]
-            }
-        }
-    };
-    (0..2)
+    (0..N)
         .map(|i| {
-            let shape = shape_cols[i];
+            let shape = cols[i].clone();
             let amplitude_ratio_m = shape[0] / shape[1];
             let node_x_m = -amplitude_ratio_m;
-            let kind = if node_x_m > lf || node_x_m < -lr || !node_x_m.is_finite() {
+            let share = energy_share(m, &shape);
+            let kind = if share[0] < share[1].max(share[2]) {
+                if share[1] >= share[2] {
+                    ModeKind::FrontWheelHop
+                } else {
+                    ModeKind::RearWheelHop
+                }
+            } else if node_x_m > lf || node_x_m < -lr || !node_x_m.is_finite() {
                 ModeKind::Bounce
             } else {
                 ModeKind::Pitch
@@ -192,7 +297,29 @@ pub fn modes(v: &Vehicle) -> Vec<Mode> {
                 node_x_m,
                 omega_rad_s: omega,
                 shape,
+                energy_share: share,
             }
         })
         .collect()
+}
+
+/// The modes of the vehicle (two for the paper's car, four with tyres), sorted by undamped
+/// frequency, each paired with the damped mode whose shape it resembles most (modal
+/// assurance criterion).
+///
+/// ```
+/// use halfcar::linear::{modes, ModeKind};
+///
+/// // The paper's car (Matos et al., Table 1): pitch at 2.023 Hz, bounce at 2.765 Hz.
+/// let scene = halfcar::Scene::load("scenes/baja-paper.toml")?;
+/// let m = modes(scene.vehicle());
+/// assert_eq!((m[0].kind, m[1].kind), (ModeKind::Pitch, ModeKind::Bounce));
+/// assert!((m[0].frequency_hz - 2.023).abs() < 5e-4);
+/// # Ok::<(), halfcar::scene::LoadError>(())
+/// ```
+pub fn modes(v: &Vehicle) -> Vec<Mode> {
+    match Matrices4::new(v) {
+        Some(m4) => modes_of::<4, 8>(&m4, v),
+        None => modes_of::<2, 4>(&Matrices::new(v), v),
+    }
 }

@@ -2,7 +2,7 @@
 
 use crate::comfort;
 use crate::linear::frf::FrequencyResponse;
-use crate::linear::{Mode, ModeKind};
+use crate::linear::Mode;
 use crate::plot::{de, draw_legend, Figure};
 use crate::vehicle::Vehicle;
 use plotters::coord::Shift;
@@ -52,10 +52,7 @@ impl Figure for ModeShapesFigure<'_> {
             let node = m.node_x_m;
             let x_lo = (-lr - 0.3).min(if node.is_finite() { node - 0.3 } else { 0.0 });
             let x_hi = (lf + 0.3).max(if node.is_finite() { node + 0.3 } else { 0.0 });
-            let kind = match m.kind {
-                ModeKind::Bounce => "bounce",
-                ModeKind::Pitch => "pitch",
-            };
+            let kind = m.kind.name();
             let where_ = if node.is_finite() {
                 format!(
                     "node {:.3} m {}",

@@ -12,7 +12,7 @@ use crate::compare::{compare, CompareError, CompareOptions, Comparison};
 use crate::criteria::{self, Criterion};
 use crate::linear::frf::{frf_scene, notches_hz, FrequencyResponse};
 use crate::linear::response::{respond, ResponseError};
-use crate::linear::{modes, Mode, ModeKind};
+use crate::linear::{modes, Mode};
 use crate::output::{write_atomic, WriteError};
 use crate::plot::{self, PlotError};
 use crate::road::random::class_letter;
@@ -391,10 +391,7 @@ pub fn to_html(r: &Report) -> Result<String, ReportError> {
     section(&mut h, 1);
     h.push_str("<table><tr><th>mode</th><th>undamped, Hz</th><th>damped, Hz</th><th>damping ratio</th><th>oscillation centre (node), m from the CG</th><th>Y/Θ, m</th></tr>\n");
     for m in &r.modes {
-        let kind = match m.kind {
-            ModeKind::Bounce => "bounce",
-            ModeKind::Pitch => "pitch",
-        };
+        let kind = m.kind.name();
         let node = if m.node_x_m.is_finite() {
             format!(
                 "{} ({})",

@@ -99,6 +99,14 @@ pub enum SceneError {
         /// `both are given` or `neither is given`.
         found: &'static str,
     },
+    /// An axle's keys do not fit together (tyre keys, springs, motion ratio).
+    #[error("[vehicle.{axle}] {why}")]
+    AxleKeys {
+        /// `front` or `rear`.
+        axle: &'static str,
+        /// What does not fit, naming the keys.
+        why: String,
+    },
     /// An obstacle kind that does not exist.
     #[error("`obstacle.{index}.kind` = \"{kind}\" is not an obstacle kind{suggestion}; allowed: {allowed}")]
     UnknownObstacleKind {

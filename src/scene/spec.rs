@@ -46,13 +46,26 @@ pub struct VehicleSpec {
 }
 
 /// `[vehicle.front]` and `[vehicle.rear]`.
+///
+/// An axle is the paper's rigid wheel on an equivalent spring, or, with `unsprung_mass_kg`
+/// and `tyre_stiffness_n_per_m`, a 4-DOF axle: an unsprung mass on a tyre, under a
+/// suspension spring given either as the wheel rate (`spring_stiffness_n_per_m`) or as the
+/// paper's equivalent stiffness (`stiffness_n_per_m`, the wheel rate then derived so that
+/// spring and tyre in series give it).
 #[derive(Debug, Clone, Default, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AxleSpec {
     /// Distance from the CG, m (> 0).
     pub cg_distance_m: f64,
-    /// Equivalent tyre + spring stiffness k, N/m (> 0).
-    pub stiffness_n_per_m: f64,
+    /// Equivalent tyre + spring stiffness k, N/m (> 0). A rigid-wheel axle needs it; a 4-DOF
+    /// axle takes it or `spring_stiffness_n_per_m`.
+    pub stiffness_n_per_m: Option<f64>,
+    /// Suspension wheel rate, N/m (> 0), of a 4-DOF axle; at the shock with `motion_ratio`.
+    pub spring_stiffness_n_per_m: Option<f64>,
+    /// Shock travel per wheel travel (> 0): `spring_stiffness_n_per_m` and `damping_ns_per_m`
+    /// are then at the shock, and the wheel rates are k·MR² and c·MR². Default: 1 (at the
+    /// wheel).
+    pub motion_ratio: Option<f64>,
     /// Damper c, N·s/m (>= 0); exactly one of this and `damping_ratio`.
     pub damping_ns_per_m: Option<f64>,
     /// Damping ratio by the paper's eq. 7 (>= 0); exactly one of this and `damping_ns_per_m`.
@@ -65,6 +78,15 @@ pub struct AxleSpec {
     pub bump_travel_m: Option<f64>,
     /// Extension to the rebound stop, m (> 0). Default: none.
     pub rebound_travel_m: Option<f64>,
+    /// Unsprung mass of a 4-DOF axle (wheel, hub, upright, brake), kg (> 0).
+    pub unsprung_mass_kg: Option<f64>,
+    /// Radial tyre stiffness of a 4-DOF axle, N/m (> 0).
+    pub tyre_stiffness_n_per_m: Option<f64>,
+    /// Radial tyre damping, N·s/m (>= 0). Default 0.
+    pub tyre_damping_ns_per_m: Option<f64>,
+    /// Tyre deflection at which the rim strikes, m (> 0). Default: a quarter of the wheel
+    /// radius.
+    pub tyre_max_deflection_m: Option<f64>,
 }
 
 /// `[run]`.

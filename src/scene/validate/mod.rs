@@ -3,16 +3,17 @@
 //! Validation reads no file: a profile obstacle's CSV comes from a [`ProfileSource`], which
 //! the document fills once when it is loaded.
 
+mod axle;
 mod bounds;
 mod engine;
 mod obstacle;
 
 pub(super) use obstacle::obstacle;
 
-use super::spec::{AxleSpec, InitialSpec, RunSpec, SceneSpec};
+use super::spec::{InitialSpec, RunSpec, SceneSpec};
 use super::{InitialState, Run, Scene, SceneError};
 use crate::road::profile::{MeasuredProfile, ProfileError};
-use crate::vehicle::{eq7_critical_damping, Axle, Vehicle};
+use crate::vehicle::Vehicle;
 use bounds::{check, check_opt, Bound};
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -63,8 +64,19 @@ fn vehicle(spec: &SceneSpec) -> Result<Vehicle, SceneError> {
         v.pitch_inertia_kg_m2,
         Bound::Positive,
     )?;
-    let front = axle("front", &v.front, mass_kg)?;
-    let rear = axle("rear", &v.rear, mass_kg)?;
+    let front = axle::axle("front", &v.front, mass_kg)?;
+    let rear = axle::axle("rear", &v.rear, mass_kg)?;
+    if front.tyre.is_some() != rear.tyre.is_some() {
+        let (with, without) = if front.tyre.is_some() {
+            ("front", "rear")
+        } else {
+            ("rear", "front")
+        };
+        return Err(SceneError::AxleKeys {
+            axle: without,
+            why: format!("has no tyre keys while [vehicle.{with}] has: a 4-DOF car needs `unsprung_mass_kg` and `tyre_stiffness_n_per_m` on both axles"),
+        });
+    }
     Ok(Vehicle {
         mass_kg,
         pitch_inertia_kg_m2,
@@ -113,54 +125,5 @@ fn initial(raw: Option<&InitialSpec>) -> Result<InitialState, SceneError> {
         pitch_rad: any("initial.pitch_rad", i.pitch_rad)?,
         heave_velocity_m_s: any("initial.heave_velocity_m_s", i.heave_velocity_m_s)?,
         pitch_velocity_rad_s: any("initial.pitch_velocity_rad_s", i.pitch_velocity_rad_s)?,
-    })
-}
-
-fn axle(name: &'static str, a: &AxleSpec, mass_kg: f64) -> Result<Axle, SceneError> {
-    let key = |k: &str| format!("vehicle.{name}.{k}");
-    let stiffness_n_per_m = check(
-        &key("stiffness_n_per_m"),
-        a.stiffness_n_per_m,
-        Bound::Positive,
-    )?;
-    let damping_ns_per_m = match (a.damping_ns_per_m, a.damping_ratio) {
-        (Some(c), None) => check(&key("damping_ns_per_m"), c, Bound::NonNegative)?,
-        (None, Some(z)) => {
-            check(&key("damping_ratio"), z, Bound::NonNegative)?
-                * eq7_critical_damping(stiffness_n_per_m, mass_kg)
-        }
-        (Some(_), Some(_)) => {
-            return Err(SceneError::Damping {
-                axle: name,
-                found: "both are given",
-            })
-        }
-        (None, None) => {
-            return Err(SceneError::Damping {
-                axle: name,
-                found: "neither is given",
-            })
-        }
-    };
-    let optional =
-        |k: &str, v: Option<f64>| v.map(|v| check(&key(k), v, Bound::Positive)).transpose();
-    Ok(Axle {
-        cg_distance_m: check(&key("cg_distance_m"), a.cg_distance_m, Bound::Positive)?,
-        stiffness_n_per_m,
-        damping_ns_per_m,
-        wheel_radius_m: check_opt(
-            &key("wheel_radius_m"),
-            a.wheel_radius_m,
-            Bound::Positive,
-            DEFAULT_WHEEL_RADIUS_M,
-        )?,
-        wheel_mass_kg: check_opt(
-            &key("wheel_mass_kg"),
-            a.wheel_mass_kg,
-            Bound::Positive,
-            DEFAULT_WHEEL_MASS_KG,
-        )?,
-        bump_travel_m: optional("bump_travel_m", a.bump_travel_m)?,
-        rebound_travel_m: optional("rebound_travel_m", a.rebound_travel_m)?,
     })
 }

@@ -1,0 +1,168 @@
+//! `[vehicle.front]` and `[vehicle.rear]` checked into an [`Axle`]: the paper's rigid wheel on
+//! an equivalent spring, or a 4-DOF axle with a tyre and an unsprung mass.
+
+use super::bounds::{check, check_opt, Bound};
+use super::{DEFAULT_WHEEL_MASS_KG, DEFAULT_WHEEL_RADIUS_M};
+use crate::scene::spec::AxleSpec;
+use crate::scene::SceneError;
+use crate::vehicle::{
+    eq7_critical_damping, series_stiffness_n_per_m, Axle, Tyre, DEFAULT_MAX_DEFLECTION_SHARE,
+};
+
+/// The axle `name` (`front` or `rear`) of a car of sprung `mass_kg`.
+pub(super) fn axle(name: &'static str, a: &AxleSpec, mass_kg: f64) -> Result<Axle, SceneError> {
+    let key = |k: &str| format!("vehicle.{name}.{k}");
+    let mut tyre = tyre(name, a)?;
+    let (stiffness_n_per_m, equivalent) = spring(name, a, tyre.as_ref())?;
+    let damping_ns_per_m = damping(name, a, equivalent, mass_kg)?;
+    let cg_distance_m = check(&key("cg_distance_m"), a.cg_distance_m, Bound::Positive)?;
+    let wheel_radius_m = check_opt(
+        &key("wheel_radius_m"),
+        a.wheel_radius_m,
+        Bound::Positive,
+        DEFAULT_WHEEL_RADIUS_M,
+    )?;
+    if let Some(t) = tyre.as_mut().filter(|_| a.tyre_max_deflection_m.is_none()) {
+        t.max_deflection_m = DEFAULT_MAX_DEFLECTION_SHARE * wheel_radius_m;
+    }
+    let optional =
+        |k: &str, v: Option<f64>| v.map(|v| check(&key(k), v, Bound::Positive)).transpose();
+    Ok(Axle {
+        cg_distance_m,
+        stiffness_n_per_m,
+        damping_ns_per_m,
+        wheel_radius_m,
+        wheel_mass_kg: check_opt(
+            &key("wheel_mass_kg"),
+            a.wheel_mass_kg,
+            Bound::Positive,
+            DEFAULT_WHEEL_MASS_KG,
+        )?,
+        bump_travel_m: optional("bump_travel_m", a.bump_travel_m)?,
+        rebound_travel_m: optional("rebound_travel_m", a.rebound_travel_m)?,
+        tyre,
+    })
+}
+
+fn keys_error(axle: &'static str, why: String) -> SceneError {
+    SceneError::AxleKeys { axle, why }
+}
+
+/// The tyre of a 4-DOF axle, `None` for a rigid wheel (no tyre key at all). Without
+/// `tyre_max_deflection_m` its rim-strike deflection is left for the caller, who knows the
+/// wheel radius.
+fn tyre(name: &'static str, a: &AxleSpec) -> Result<Option<Tyre>, SceneError> {
+    let key = |k: &str| format!("vehicle.{name}.{k}");
+    let given = [
+        ("unsprung_mass_kg", a.unsprung_mass_kg.is_some()),
+        ("tyre_stiffness_n_per_m", a.tyre_stiffness_n_per_m.is_some()),
+        ("tyre_damping_ns_per_m", a.tyre_damping_ns_per_m.is_some()),
+        ("tyre_max_deflection_m", a.tyre_max_deflection_m.is_some()),
+    ];
+    if given.iter().all(|(_, set)| !set) {
+        if a.spring_stiffness_n_per_m.is_some() {
+            return Err(keys_error(name, "`spring_stiffness_n_per_m` is the wheel rate of a 4-DOF axle, which needs `unsprung_mass_kg` and `tyre_stiffness_n_per_m`; for the paper's rigid wheel give the equivalent `stiffness_n_per_m`".into()));
+        }
+        return Ok(None);
+    }
+    let (Some(m), Some(k)) = (a.unsprung_mass_kg, a.tyre_stiffness_n_per_m) else {
+        let present = given.iter().find(|(_, set)| *set).map_or("", |(k, _)| *k);
+        let missing = if a.unsprung_mass_kg.is_none() {
+            "unsprung_mass_kg"
+        } else {
+            "tyre_stiffness_n_per_m"
+        };
+        return Err(keys_error(name, format!("`{present}` makes this a 4-DOF axle, which also needs `{missing}` (it takes `unsprung_mass_kg` and `tyre_stiffness_n_per_m`, optionally `tyre_damping_ns_per_m` and `tyre_max_deflection_m`)")));
+    };
+    if a.wheel_mass_kg.is_some() {
+        return Err(keys_error(name, "`wheel_mass_kg` is the paper's rigid wheel and `unsprung_mass_kg` a 4-DOF axle's unsprung mass: give only `unsprung_mass_kg` (it includes the wheel)".into()));
+    }
+    Ok(Some(Tyre {
+        unsprung_mass_kg: check(&key("unsprung_mass_kg"), m, Bound::Positive)?,
+        stiffness_n_per_m: check(&key("tyre_stiffness_n_per_m"), k, Bound::Positive)?,
+        damping_ns_per_m: check_opt(
+            &key("tyre_damping_ns_per_m"),
+            a.tyre_damping_ns_per_m,
+            Bound::NonNegative,
+            0.0,
+        )?,
+        max_deflection_m: check_opt(
+            &key("tyre_max_deflection_m"),
+            a.tyre_max_deflection_m,
+            Bound::Positive,
+            f64::NAN,
+        )?,
+    }))
+}
+
+/// The motion ratio (1 when absent), checked.
+fn motion_ratio(name: &'static str, a: &AxleSpec) -> Result<f64, SceneError> {
+    let key = format!("vehicle.{name}.motion_ratio");
+    check_opt(&key, a.motion_ratio, Bound::Positive, 1.0)
+}
+
+/// The suspension spring at the wheel and the equivalent (spring + tyre in series)
+/// stiffness, N/m.
+fn spring(name: &'static str, a: &AxleSpec, tyre: Option<&Tyre>) -> Result<(f64, f64), SceneError> {
+    let key = |k: &str| format!("vehicle.{name}.{k}");
+    let mr = motion_ratio(name, a)?;
+    match (a.stiffness_n_per_m, a.spring_stiffness_n_per_m, tyre) {
+        (Some(k), None, None) => {
+            no_motion_ratio(name, a)?;
+            let k = check(&key("stiffness_n_per_m"), k, Bound::Positive)?;
+            Ok((k, k))
+        }
+        (Some(k_eq), None, Some(t)) => {
+            no_motion_ratio(name, a)?;
+            let k_eq = check(&key("stiffness_n_per_m"), k_eq, Bound::Positive)?;
+            if t.stiffness_n_per_m <= k_eq {
+                return Err(SceneError::OutOfRange {
+                    key: key("tyre_stiffness_n_per_m"),
+                    value: t.stiffness_n_per_m,
+                    allowed: format!("> the equivalent stiffness_n_per_m ({k_eq} N/m): a spring in series with the tyre is softer than the tyre"),
+                });
+            }
+            let k_t = t.stiffness_n_per_m;
+            Ok((k_eq * k_t / (k_t - k_eq), k_eq))
+        }
+        (None, Some(k), Some(t)) => {
+            let k = check(&key("spring_stiffness_n_per_m"), k, Bound::Positive)? * mr * mr;
+            Ok((k, series_stiffness_n_per_m(k, t.stiffness_n_per_m)))
+        }
+        (Some(_), Some(_), _) => Err(keys_error(name, "give one of `stiffness_n_per_m` (the equivalent tyre + spring stiffness) and `spring_stiffness_n_per_m` (the wheel rate), not both".into())),
+        (None, _, _) => Err(keys_error(name, "needs a spring: `stiffness_n_per_m` (the equivalent tyre + spring stiffness), or for a 4-DOF axle `spring_stiffness_n_per_m` (the wheel rate)".into())),
+    }
+}
+
+/// A motion ratio applies to a spring and damper at the shock, not to the equivalent stiffness.
+fn no_motion_ratio(name: &'static str, a: &AxleSpec) -> Result<(), SceneError> {
+    if a.motion_ratio.is_some() {
+        return Err(keys_error(name, "`motion_ratio` converts a shock's `spring_stiffness_n_per_m` and `damping_ns_per_m` to the wheel; the equivalent `stiffness_n_per_m` is already at the wheel".into()));
+    }
+    Ok(())
+}
+
+/// The damper at the wheel, N·s/m: given (at the shock with a motion ratio), or from the
+/// paper's eq. 7 ratio on the equivalent stiffness.
+fn damping(
+    name: &'static str,
+    a: &AxleSpec,
+    equivalent_n_per_m: f64,
+    mass_kg: f64,
+) -> Result<f64, SceneError> {
+    let key = |k: &str| format!("vehicle.{name}.{k}");
+    let mr = motion_ratio(name, a)?;
+    match (a.damping_ns_per_m, a.damping_ratio) {
+        (Some(c), None) => Ok(check(&key("damping_ns_per_m"), c, Bound::NonNegative)? * mr * mr),
+        (None, Some(z)) => Ok(check(&key("damping_ratio"), z, Bound::NonNegative)?
+            * eq7_critical_damping(equivalent_n_per_m, mass_kg)),
+        (Some(_), Some(_)) => Err(SceneError::Damping {
+            axle: name,
+            found: "both are given",
+        }),
+        (None, None) => Err(SceneError::Damping {
+            axle: name,
+            found: "neither is given",
+        }),
+    }
+}
