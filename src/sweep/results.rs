@@ -1,0 +1,262 @@
+//! The results of a sweep: one table of result columns ([`COLUMNS`]), from which a point's
+//! metrics, [`PointResult::metric`], [`check_metric`] and the CSV all follow.
+
+use super::SweepError;
+use crate::compare::{CompareError, Comparison};
+use crate::output::Table;
+use crate::suggest::nearest;
+
+/// One result column: its CSV name, its value at a compared point, and its value at a point
+/// whose engine diverged.
+#[derive(Debug, Clone, Copy)]
+pub struct Column {
+    /// The CSV name; its suffix gives the unit (`_m`, `_rad`, `_s`, `_deg`, `_us`).
+    pub name: &'static str,
+    /// The value at a compared point.
+    pub read: fn(&Comparison) -> f64,
+    /// The value at a point whose engine diverged (NaN for a measurement).
+    pub if_diverged: f64,
+    /// Wall time, which varies run to run: left out of a table without timing.
+    pub wall_time: bool,
+}
+
+impl Column {
+    /// A measured column: NaN at a diverged point, not wall time.
+    const fn metric(name: &'static str, read: fn(&Comparison) -> f64) -> Column {
+        Column {
+            name,
+            read,
+            if_diverged: f64::NAN,
+            wall_time: false,
+        }
+    }
+}
+
+/// The result columns after the swept keys, in CSV order.
+pub const COLUMNS: &[Column] = &[
+    // NRMSE of heave and pitch, engine vs the envelope prediction (fraction).
+    Column::metric("nrmse_heave", |c| c.metrics.nrmse_heave),
+    Column::metric("nrmse_pitch", |c| c.metrics.nrmse_pitch),
+    // NRMSE of heave and pitch, engine vs the measured-path prediction (fraction).
+    Column::metric("nrmse_heave_measured", |c| c.metrics.nrmse_heave_measured),
+    Column::metric("nrmse_pitch_measured", |c| c.metrics.nrmse_pitch_measured),
+    // Signed peaks of the engine and of the envelope prediction.
+    Column::metric("engine_peak_heave_m", |c| c.metrics.engine.peak_heave_m),
+    Column::metric("engine_peak_pitch_rad", |c| c.metrics.engine.peak_pitch_rad),
+    Column::metric("linear_peak_heave_m", |c| c.metrics.linear.peak_heave_m),
+    Column::metric("linear_peak_pitch_rad", |c| c.metrics.linear.peak_pitch_rad),
+    // |engine peak| − |linear peak|.
+    Column::metric("peak_heave_error_m", |c| c.metrics.peak_heave_error_m),
+    Column::metric("peak_pitch_error_rad", |c| c.metrics.peak_pitch_error_rad),
+    // Settling times; NaN when unsettled at the end.
+    Column::metric("engine_settle_time_s", |c| {
+        c.metrics.engine.settle_time_s.unwrap_or(f64::NAN)
+    }),
+    Column::metric("linear_settle_time_s", |c| {
+        c.metrics.linear.settle_time_s.unwrap_or(f64::NAN)
+    }),
+    // Largest engine |pitch|.
+    Column::metric("max_pitch_deg", |c| c.metrics.max_pitch_deg),
+    // Lift-off intervals, their total airborne time and the largest wheel-to-road gap; `+ 0.0`
+    // turns the −0 of an empty sum into 0.
+    Column::metric("lift_off_count", |c| c.metrics.lift_off.len() as f64),
+    Column::metric("lift_off_duration_s", |c| {
+        c.metrics.lift_off_duration_s + 0.0
+    }),
+    Column::metric("max_lift_off_gap_m", |c| c.metrics.max_lift_off_gap_m + 0.0),
+    // The verdict, 1 valid / 0 not.
+    Column {
+        name: "linear_valid",
+        read: |c| if c.metrics.linear_valid { 1.0 } else { 0.0 },
+        if_diverged: 0.0,
+        wall_time: false,
+    },
+    // 1 for a point whose engine diverged, whose measurements are then NaN.
+    Column {
+        name: "diverged",
+        read: |_| 0.0,
+        if_diverged: 1.0,
+        wall_time: false,
+    },
+    // Engine steps.
+    Column::metric("steps", |c| c.engine.steps as f64),
+    // Wall time per engine step, µs.
+    Column {
+        name: "step_cost_us",
+        read: |c| c.engine.step_cost_us,
+        if_diverged: f64::NAN,
+        wall_time: true,
+    },
+];
+
+/// The names of [`COLUMNS`], in CSV order.
+pub const METRICS: &[&str] = &column_names();
+
+const fn column_names() -> [&'static str; COLUMNS.len()] {
+    let mut names = [""; COLUMNS.len()];
+    let mut k = 0;
+    while k < COLUMNS.len() {
+        names[k] = COLUMNS[k].name;
+        k += 1;
+    }
+    names
+}
+
+/// The metric name `name`, or an error listing the names.
+pub fn check_metric(name: &str) -> Result<&'static str, SweepError> {
+    METRICS
+        .iter()
+        .find(|m| **m == name)
+        .copied()
+        .ok_or_else(|| SweepError::Metric {
+            name: name.to_string(),
+            suggestion: nearest(name, METRICS.iter().copied())
+                .map(|c| format!(" (did you mean `{c}`?)"))
+                .unwrap_or_default(),
+            allowed: METRICS.join(", "),
+        })
+}
+
+/// The metrics of one compared point, one value per column of [`COLUMNS`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointMetrics([f64; COLUMNS.len()]);
+
+impl PointMetrics {
+    /// The metrics of a comparison.
+    pub fn new(c: &Comparison) -> PointMetrics {
+        PointMetrics(std::array::from_fn(|k| (COLUMNS[k].read)(c)))
+    }
+
+    /// The values, in the order of [`COLUMNS`].
+    pub fn values(&self) -> &[f64] {
+        &self.0
+    }
+}
+
+/// One point's outcome.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PointResult {
+    /// Index of the point in the whole sweep.
+    pub index: usize,
+    /// The swept values, one per axis.
+    pub values: Vec<f64>,
+    /// The metrics, or how the engine diverged.
+    pub outcome: Result<PointMetrics, CompareError>,
+}
+
+impl PointResult {
+    /// Metric `name` of [`METRICS`] at this point (NaN for a diverged point, except
+    /// `diverged` = 1 and `linear_valid` = 0); `None` for an unknown name.
+    pub fn metric(&self, name: &str) -> Option<f64> {
+        let k = METRICS.iter().position(|m| *m == name)?;
+        Some(self.value(k))
+    }
+
+    /// The value of column `k` of [`COLUMNS`].
+    fn value(&self, k: usize) -> f64 {
+        match &self.outcome {
+            Ok(m) => m.0[k],
+            Err(_) => COLUMNS[k].if_diverged,
+        }
+    }
+}
+
+/// The results of a sweep (or a shard of one), in point order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepResults {
+    /// The swept keys, outermost first.
+    pub keys: Vec<String>,
+    /// One row per point, in index order.
+    pub rows: Vec<PointResult>,
+}
+
+impl SweepResults {
+    /// Points whose engine diverged.
+    pub fn diverged(&self) -> usize {
+        self.rows.iter().filter(|r| r.outcome.is_err()).count()
+    }
+
+    /// Points where the linear model is valid.
+    pub fn valid(&self) -> usize {
+        self.rows
+            .iter()
+            .filter(|r| r.metric("linear_valid") == Some(1.0))
+            .count()
+    }
+
+    /// Metric `name` at every row (see [`PointResult::metric`]).
+    pub fn metric(&self, name: &str) -> Vec<f64> {
+        self.rows
+            .iter()
+            .map(|r| r.metric(name).unwrap_or(f64::NAN))
+            .collect()
+    }
+
+    /// The table: the swept keys, then [`COLUMNS`] (without the wall-time column
+    /// `step_cost_us` when `timing` is false).
+    pub fn to_table(&self, timing: bool) -> Table {
+        let mut t = Table::default();
+        for (k, key) in self.keys.iter().enumerate() {
+            t.push(key.clone(), self.rows.iter().map(|r| r.values[k]).collect());
+        }
+        for (k, column) in COLUMNS.iter().enumerate() {
+            if column.wall_time && !timing {
+                continue;
+            }
+            t.push(column.name, self.rows.iter().map(|r| r.value(k)).collect());
+        }
+        t
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::EngineError;
+
+    /// The CSV's columns and their order are an output format: they must not move.
+    #[test]
+    fn columns_in_csv_order() {
+        assert_eq!(
+            METRICS.join(","),
+            "nrmse_heave,nrmse_pitch,nrmse_heave_measured,nrmse_pitch_measured,\
+             engine_peak_heave_m,engine_peak_pitch_rad,linear_peak_heave_m,\
+             linear_peak_pitch_rad,peak_heave_error_m,peak_pitch_error_rad,\
+             engine_settle_time_s,linear_settle_time_s,max_pitch_deg,lift_off_count,\
+             lift_off_duration_s,max_lift_off_gap_m,linear_valid,diverged,steps,step_cost_us"
+        );
+        assert_eq!(check_metric("steps"), Ok("steps"));
+        assert!(
+            matches!(check_metric("nrmse_pich"), Err(SweepError::Metric { suggestion, .. }) if suggestion.contains("nrmse_pitch"))
+        );
+    }
+
+    /// A diverged point: `diverged` 1, `linear_valid` 0, every other metric NaN.
+    #[test]
+    fn a_diverged_point_is_nan_but_its_flags() {
+        let row = PointResult {
+            index: 0,
+            values: vec![1.0],
+            outcome: Err(CompareError::Engine(EngineError::Diverged {
+                t_s: 0.5,
+                body: "chassis",
+                what: "flew off".into(),
+            })),
+        };
+        assert_eq!(row.metric("diverged"), Some(1.0));
+        assert_eq!(row.metric("linear_valid"), Some(0.0));
+        assert!(row.metric("nrmse_pitch").unwrap().is_nan());
+        assert_eq!(row.metric("no_such"), None);
+        let results = SweepResults {
+            keys: vec!["k".into()],
+            rows: vec![row],
+        };
+        assert_eq!(results.diverged(), 1);
+        assert_eq!(results.to_table(true).rows(), 1);
+        let mut csv = Vec::new();
+        results.to_table(false).write_csv(&mut csv).unwrap();
+        let header = String::from_utf8(csv).unwrap();
+        let header = header.lines().next().unwrap();
+        assert!(header.starts_with("k,nrmse_heave,") && header.ends_with(",diverged,steps"));
+    }
+}
