@@ -13,9 +13,9 @@
 //! ## Validation
 //!
 //! Each point is the scene file's TOML document with the point's values set in it, then
-//! loaded like a file: the same serde stage (unknown keys denied) and the same
-//! [`crate::scene::validate_in`]. [`Sweep::new`] does this for every point before any run, so a
-//! bad value fails the sweep before work starts, with the key and the value named.
+//! loaded like a file ([`crate::scene::SceneDocument::edited`]): the same serde stage (unknown
+//! keys denied) and the same validation. [`Sweep::new`] does this for every point before any
+//! run, so a bad value fails the sweep before work starts, with the key and the value named.
 //!
 //! Setting one of an axle's two damping keys (`damping_ratio`, `damping_ns_per_m`) removes the
 //! other from that axle's table, since a scene takes exactly one of them.
