@@ -150,7 +150,8 @@ fn report_on_the_paper_scene_has_its_sections_and_valid_embedded_pngs() {
 }
 
 #[test]
-fn base64_encoder_matches_rfc_4648_vectors() {
+fn base64_decoder_matches_rfc_4648_vectors() {
+    // The encoder is checked against the same vectors in src/report/html.rs.
     for (input, expected) in [
         ("", ""),
         ("f", "Zg=="),
@@ -160,7 +161,6 @@ fn base64_encoder_matches_rfc_4648_vectors() {
         ("fooba", "Zm9vYmE="),
         ("foobar", "Zm9vYmFy"),
     ] {
-        assert_eq!(halfcar::report::base64(input.as_bytes()), expected);
         assert_eq!(base64_decode(expected), input.as_bytes());
     }
 }

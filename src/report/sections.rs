@@ -1,0 +1,446 @@
+//! The sections of the page, one function each, in the order of [`SECTIONS`]. Each appends
+//! its body (what follows its `<h2>`) to the page.
+
+use super::figures::{ComfortFigure, FrfFigure, ModeShapesFigure, RoadInputFigure};
+use super::html::{esc, img, num};
+use super::{time_criteria, ComfortRun, Report, ReportError, COMFORT_SKIP_S, COMFORT_TIMESTEP_S};
+use crate::compare::{CompareFigure, ModelSummary};
+use crate::criteria::Criterion;
+use crate::linear::frf::{notches_hz, FrequencyResponse};
+use crate::linear::ModeKind;
+use crate::plot;
+use crate::road::random::{class_gd_n0_m3, class_letter};
+use crate::scene::{Obstacle, Scene};
+use crate::vehicle::AxleId;
+use std::fmt::Write as _;
+
+/// Names of the report's sections, in order (each is an `<h2 id=…>`).
+pub const SECTIONS: [(&str, &str); 8] = [
+    ("vehicle", "Vehicle and scene"),
+    ("modes", "Modes"),
+    ("criteria", "Design criteria"),
+    ("road-input", "Road input (paper Fig. 4)"),
+    ("response", "Response: engine beside linear (paper Fig. 5)"),
+    ("frf", "Frequency response"),
+    ("comfort", "Ride comfort (ISO 2631-1) on an ISO 8608 road"),
+    ("verdict", "Validity of the linear model"),
+];
+
+/// Appends one section's body to the page.
+pub(super) type Writer = fn(&mut String, &Report) -> Result<(), ReportError>;
+
+/// The writer of each of [`SECTIONS`], in the same order.
+pub(super) const WRITERS: [Writer; 8] = [
+    vehicle_and_scene,
+    modes,
+    criteria,
+    road_input,
+    response,
+    frequency_response,
+    ride_comfort,
+    verdict,
+];
+
+/// The axles' parameters side by side, the body's and the run's, and the road.
+fn vehicle_and_scene(h: &mut String, r: &Report) -> Result<(), ReportError> {
+    let s = &r.scene;
+    let v = &s.vehicle;
+    h.push_str("<table><tr><th>quantity</th><th>front</th><th>rear</th></tr>\n");
+    let rows: [(&str, &dyn Fn(AxleId) -> f64); 7] = [
+        ("distance from the CG, m", &|a| v.axle(a).cg_distance_m),
+        ("stiffness, N/m", &|a| v.axle(a).stiffness_n_per_m),
+        ("damping, N·s/m", &|a| v.axle(a).damping_ns_per_m),
+        ("damping ratio (eq. 7)", &|a| v.damping_ratio(a)),
+        ("ride frequency, Hz", &|a| v.ride_frequency_hz(a)),
+        ("static load, N", &|a| v.static_load_n(a)),
+        ("wheel radius, m", &|a| v.axle(a).wheel_radius_m),
+    ];
+    for (name, f) in rows {
+        let _ = writeln!(
+            h,
+            "<tr><td>{name}</td><td>{}</td><td>{}</td></tr>",
+            num(f(AxleId::Front)),
+            num(f(AxleId::Rear))
+        );
+    }
+    h.push_str("</table>\n");
+    let _ = writeln!(
+        h,
+        "<p>Sprung mass {} kg, pitch inertia {} kg·m², wheelbase {} m, CG height {} m, seat {} m ahead of the CG. Run: {} km/h for {} s at a {} s step.</p>",
+        num(v.mass_kg),
+        num(v.pitch_inertia_kg_m2),
+        num(v.wheelbase_m()),
+        num(v.cg_height_m),
+        num(v.seat_x_m),
+        num(s.run.speed_kmh),
+        num(s.run.duration_s),
+        num(s.run.timestep_s)
+    );
+    road_list(h, s);
+    Ok(())
+}
+
+/// The scene's obstacles as a list.
+fn road_list(h: &mut String, s: &Scene) {
+    h.push_str("<p>Road:</p><ul>");
+    if s.obstacles.is_empty() {
+        h.push_str("<li>flat (free vibration from the initial state)</li>");
+    }
+    for o in &s.obstacles {
+        let _ = write!(h, "<li>{}</li>", esc(&describe(o)));
+    }
+    h.push_str("</ul>\n");
+}
+
+/// One obstacle in words.
+fn describe(o: &Obstacle) -> String {
+    if let Obstacle::Profile {
+        at_m,
+        file,
+        dx_m,
+        heights,
+    } = o
+    {
+        return format!(
+            "measured profile {} from {at_m} m, {:.2} m long ({} samples every {:.4} m)",
+            file.display(),
+            dx_m * heights.len().saturating_sub(1) as f64,
+            heights.len(),
+            dx_m
+        );
+    }
+    match *o {
+        Obstacle::Profile { .. } => unreachable!("handled above"),
+        Obstacle::Log { at_m, diameter_m } => format!("log, {diameter_m} m diameter at {at_m} m"),
+        Obstacle::Bump { at_m, height_m, length_m } => {
+            format!("bump (haversine), {height_m} m high, {length_m} m long, at {at_m} m")
+        }
+        Obstacle::Step { at_m, height_m } => format!("step of {height_m} m at {at_m} m"),
+        Obstacle::Pothole { at_m, depth_m, length_m } => {
+            format!("pothole, {depth_m} m deep, {length_m} m long, at {at_m} m")
+        }
+        Obstacle::Ramp { at_m, height_m, length_m } => {
+            format!("ramp, {height_m} m over {length_m} m, at {at_m} m")
+        }
+        Obstacle::Washboard { at_m, amplitude_m, wavelength_m, count } => format!(
+            "washboard, {count} waves of {wavelength_m} m, amplitude {amplitude_m} m, at {at_m} m"
+        ),
+        Obstacle::Pulse { amplitude_m, omega_rad_s, start_s, rear_lag_s } => format!(
+            "pulse at the wheel centres (the paper's input): A = {amplitude_m} m, ω = {omega_rad_s} rad/s, from {start_s} s, rear {rear_lag_s:.3} s later"
+        ),
+        Obstacle::Random { at_m, length_m, class_k, seed } => format!(
+            "ISO 8608 random road, class {}, {length_m:.1} m from {at_m} m, seed {seed}",
+            class_letter(class_k)
+        ),
+    }
+}
+
+/// The modes' table and their shapes.
+fn modes(h: &mut String, r: &Report) -> Result<(), ReportError> {
+    h.push_str("<table><tr><th>mode</th><th>undamped, Hz</th><th>damped, Hz</th><th>damping ratio</th><th>oscillation centre (node), m from the CG</th><th>Y/Θ, m</th></tr>\n");
+    for m in &r.modes {
+        let kind = match m.kind {
+            ModeKind::Bounce => "bounce",
+            ModeKind::Pitch => "pitch",
+        };
+        let node = if m.node_x_m.is_finite() {
+            format!(
+                "{} ({})",
+                num(m.node_x_m),
+                if m.node_x_m >= 0.0 { "ahead" } else { "behind" }
+            )
+        } else {
+            "∞ (pure heave)".into()
+        };
+        let _ = writeln!(
+            h,
+            "<tr><td>{kind}</td><td>{}</td><td>{}</td><td>{}</td><td>{node}</td><td>{}</td></tr>",
+            num(m.frequency_hz),
+            num(m.damped_frequency_hz),
+            num(m.damping_ratio),
+            num(m.amplitude_ratio_m)
+        );
+    }
+    h.push_str("</table>\n<p>A mode whose oscillation centre lies inside the wheelbase is a pitch mode, outside it a bounce mode. The drawing shows the body line at both extremes of each mode (scaled), the axles, and the node.</p>\n");
+    let fig = plot::png_bytes(
+        (1200, 420),
+        &ModeShapesFigure {
+            vehicle: &r.scene.vehicle,
+            modes: &r.modes,
+        },
+    )?;
+    let _ = writeln!(
+        h,
+        "<figure>{}<figcaption>Mode shapes.</figcaption></figure>",
+        img(&fig, "mode shapes")
+    );
+    Ok(())
+}
+
+/// The design criteria, from the modes and from the time response, with what the time
+/// criteria's citation means.
+fn criteria(h: &mut String, r: &Report) -> Result<(), ReportError> {
+    h.push_str("<h3>From the modes and the vehicle</h3>\n");
+    criteria_table(h, &r.criteria);
+    h.push_str("<h3>From the time response (linear model, scene input)</h3>\n");
+    criteria_table(h, &r.time_criteria);
+    h.push_str(&time_criteria::explanation_html(
+        &r.scene,
+        &r.comparison.linear,
+        r.comparison.engine.rear_input_start_s,
+    ));
+    Ok(())
+}
+
+/// A table of criteria: value, allowed range, verdict and source.
+fn criteria_table(out: &mut String, rows: &[Criterion]) {
+    out.push_str("<table><tr><th>criterion</th><th>value</th><th>allowed</th><th>unit</th><th>verdict</th><th>source</th></tr>\n");
+    for c in rows {
+        let allowed = match (c.min, c.max) {
+            (Some(a), Some(b)) => format!("{} – {}", num(a), num(b)),
+            (Some(a), None) => format!("≥ {}", num(a)),
+            (None, Some(b)) => format!("≤ {}", num(b)),
+            (None, None) => "—".into(),
+        };
+        let verdict = if c.pass { "pass" } else { "fail" };
+        let _ = writeln!(
+            out,
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"{verdict}\">{verdict}</td><td>{}</td></tr>",
+            esc(&c.name),
+            num(c.value),
+            allowed,
+            esc(c.unit),
+            esc(&c.source)
+        );
+    }
+    out.push_str("</table>\n");
+}
+
+/// The wheel-centre input the linear model sees.
+fn road_input(h: &mut String, r: &Report) -> Result<(), ReportError> {
+    let inputs = &r.comparison.envelope_inputs;
+    let fig = plot::png_bytes(
+        (1200, 420),
+        &RoadInputFigure {
+            t_s: &inputs.t_s,
+            front_m: &inputs.front_m,
+            rear_m: &inputs.rear_m,
+            title: "Road input at the wheel centres",
+        },
+    )?;
+    let _ = writeln!(h, "<figure>{}<figcaption>The input the linear model sees: pulses as prescribed, geometric obstacles as the wheel-centre envelope.</figcaption></figure>", img(&fig, "road input"));
+    Ok(())
+}
+
+/// Heave and pitch of the engine beside the linear model: the figure, the peaks and settling
+/// times, and the NRMSE.
+fn response(h: &mut String, r: &Report) -> Result<(), ReportError> {
+    let c = &r.comparison;
+    let fig = plot::png_bytes(
+        (1200, 800),
+        &CompareFigure {
+            comparison: c,
+            title: &r.scene.name,
+        },
+    )?;
+    let _ = writeln!(h, "<figure>{}<figcaption>Heave and pitch: the Rapier engine model beside the linear model (fed the road envelope, and fed the engine's measured wheel paths).</figcaption></figure>", img(&fig, "engine beside linear"));
+    let m = &c.metrics;
+    h.push_str("<table><tr><th></th><th>engine</th><th>linear (envelope)</th><th>linear (measured paths)</th></tr>\n");
+    /// A row's cell for one model.
+    type Cell = fn(&ModelSummary) -> String;
+    let rows: [(&str, Cell); 3] = [
+        ("peak heave, m", |s| num(s.peak_heave_m)),
+        ("peak pitch, deg", |s| num(s.peak_pitch_rad.to_degrees())),
+        ("settle time (2 %), s", |s| {
+            s.settle_time_s.map_or("unsettled".into(), num)
+        }),
+    ];
+    for (name, f) in rows {
+        let _ = writeln!(
+            h,
+            "<tr><td>{name}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            f(&m.engine),
+            f(&m.linear),
+            f(&m.linear_measured)
+        );
+    }
+    h.push_str("</table>\n");
+    let _ = writeln!(
+        h,
+        "<p>NRMSE of the linear model against the engine: heave {:.2} %, pitch {:.2} % (envelope input); {:.2} %, {:.2} % (measured wheel paths).</p>",
+        m.nrmse_heave * 100.0,
+        m.nrmse_pitch * 100.0,
+        m.nrmse_heave_measured * 100.0,
+        m.nrmse_pitch_measured * 100.0
+    );
+    Ok(())
+}
+
+/// The frequency response at the scene speed with its wheelbase notches (none at rest).
+fn frequency_response(h: &mut String, r: &Report) -> Result<(), ReportError> {
+    match &r.frf {
+        Some(f) => frf_figure(h, &r.scene, f)?,
+        None => h.push_str(
+            "<p>Not computed: the scene speed is 0, so there is no wheelbase delay to apply.</p>\n",
+        ),
+    }
+    Ok(())
+}
+
+/// The gains' figure and the notch frequencies.
+fn frf_figure(h: &mut String, s: &Scene, f: &FrequencyResponse) -> Result<(), ReportError> {
+    let freq = f.frequencies_hz();
+    let hn = notches_hz(&freq, &f.heave_gain());
+    let pn = notches_hz(&freq, &f.pitch_gain_rad_per_m());
+    let fig = plot::png_bytes(
+        (1200, 900),
+        &FrfFigure {
+            frf: f,
+            heave_notches_hz: &hn,
+            pitch_notches_hz: &pn,
+            title: &format!(
+                "Frequency response at {} km/h (rear input {:.3} s behind the front)",
+                num(s.run.speed_kmh),
+                f.delay_s
+            ),
+        },
+    )?;
+    let _ = writeln!(h, "<figure>{}<figcaption>Gains per metre of road height. Red lines: notches, where the wheelbase delay cancels heave (f = (k + ½)·V/L) or pitch (f = k·V/L).</figcaption></figure>", img(&fig, "frequency response"));
+    let list = |n: &[f64]| {
+        n.iter()
+            .map(|f| format!("{f:.2}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let _ = writeln!(
+        h,
+        "<p>Heave notches: {} Hz. Pitch notches: {} Hz. V/L = {:.3} Hz.</p>",
+        list(&hn),
+        list(&pn),
+        1.0 / f.delay_s
+    );
+    Ok(())
+}
+
+/// Ride comfort on the ISO 8608 road (none at rest): the run, its measures, the model's
+/// caveat and the figure.
+fn ride_comfort(h: &mut String, r: &Report) -> Result<(), ReportError> {
+    let Some(cr) = &r.comfort else {
+        h.push_str("<p>Not computed: the scene speed is 0.</p>\n");
+        return Ok(());
+    };
+    let fig = comfort_figure(r, cr)?;
+    let s = &r.scene;
+    let _ = writeln!(
+        h,
+        "<p>The car at {} km/h over an ISO 8608 class {} road (seed {}, G<sub>d</sub>(n₀) = {:.0}·10⁻⁶ m³), seat {} m ahead of the CG, linear model with the wheel-centre envelope, {} s at {} s; the first {} s (road taper, filter start-up) are left out.</p>",
+        num(s.run.speed_kmh),
+        class_letter(r.options.road_class_k),
+        r.options.road_seed,
+        class_gd_n0_m3(r.options.road_class_k) * 1e6,
+        num(s.vehicle.seat_x_m),
+        num(cr.scene.run.duration_s),
+        COMFORT_TIMESTEP_S,
+        COMFORT_SKIP_S
+    );
+    comfort_table(h, cr);
+    h.push_str("<p class=\"note\">Caveat: the paper's 2-DOF model has no unsprung mass and lumps tyre and spring into one stiffness, so the damper passes the road's velocity straight to the body and nothing filters it above the wheel-hop frequency a real car has (~10–15 Hz). The seat-acceleration gain therefore keeps rising with frequency (see the FRF above), and a<sub>w</sub> here is an upper estimate; the tyre's geometric filtering (the wheel-centre envelope) is the only high-frequency filter.</p>\n");
+    let _ = writeln!(h, "<figure>{}<figcaption>Top: the road under the front wheel. Middle: seat acceleration, unweighted and W<sub>k</sub>-weighted. Bottom: the W<sub>k</sub> weighting with the car's natural frequencies.</figcaption></figure>", img(&fig, "ride comfort"));
+    Ok(())
+}
+
+/// The comfort figure: the first 60 m of road at most, the seat acceleration, W_k.
+fn comfort_figure(r: &Report, cr: &ComfortRun) -> Result<Vec<u8>, ReportError> {
+    let road = cr.scene.road();
+    let s_max = (cr.scene.run.speed_m_s() * cr.scene.run.duration_s).min(60.0);
+    let road_s: Vec<f64> = (0..=6000).map(|i| s_max * i as f64 / 6000.0).collect();
+    let road_h: Vec<f64> = road_s.iter().map(|&x| road.height_m(x)).collect();
+    let modes_hz: Vec<f64> = r.modes.iter().map(|m| m.frequency_hz).collect();
+    Ok(plot::png_bytes(
+        (1200, 1000),
+        &ComfortFigure {
+            road_s_m: &road_s,
+            road_h_m: &road_h,
+            t_s: &cr.t_s,
+            seat_m_s2: &cr.seat_m_s2,
+            weighted_m_s2: &cr.weighted_m_s2,
+            aw_m_s2: cr.comfort.aw_m_s2,
+            mode_hz: &modes_hz,
+            title: &cr.scene.name,
+        },
+    )?)
+}
+
+/// The comfort measures (ISO 2631-1) and the comfort reaction.
+fn comfort_table(h: &mut String, cr: &ComfortRun) {
+    let k = &cr.comfort;
+    h.push_str("<table><tr><th>measure</th><th>value</th></tr>\n");
+    let _ = writeln!(
+        h,
+        "<tr><td>weighted RMS a<sub>w</sub> (W<sub>k</sub>)</td><td>{:.3} m/s²</td></tr>",
+        k.aw_m_s2
+    );
+    let _ = writeln!(
+        h,
+        "<tr><td>unweighted RMS</td><td>{:.3} m/s²</td></tr>",
+        k.rms_unweighted_m_s2
+    );
+    let _ = writeln!(
+        h,
+        "<tr><td>vibration dose value VDV over {:.0} s</td><td>{:.3} m/s<sup>1.75</sup></td></tr>",
+        k.duration_s, k.vdv_m_s1_75
+    );
+    let _ = writeln!(
+        h,
+        "<tr><td>peak |a<sub>w</sub>|</td><td>{:.3} m/s²</td></tr>",
+        k.peak_m_s2
+    );
+    let _ = writeln!(
+        h,
+        "<tr><td>crest factor</td><td>{:.2}{}</td></tr>",
+        k.crest_factor,
+        if k.crest_factor > 9.0 {
+            " (> 9: judge by VDV, ISO 2631-1 §6.3)"
+        } else {
+            " (≤ 9: a<sub>w</sub> is the measure, ISO 2631-1 §6.2)"
+        }
+    );
+    let _ = writeln!(
+        h,
+        "<tr><td>comfort reaction (ISO 2631-1 Annex C)</td><td class=\"band\">{}</td></tr>",
+        esc(&k.reactions.join(" / "))
+    );
+    h.push_str("</table>\n");
+}
+
+/// Whether the linear model is valid for the scene, with the reasons if not, and the
+/// thresholds it was judged by.
+fn verdict(h: &mut String, r: &Report) -> Result<(), ReportError> {
+    /// Reasons listed before the rest are counted.
+    const SHOWN: usize = 12;
+    let m = &r.comparison.metrics;
+    if m.linear_valid {
+        h.push_str("<p class=\"verdict pass\">The linear model is valid for this scene: it agrees with the engine within the thresholds and the small-angle assumption holds.</p>\n");
+    } else {
+        h.push_str(
+            "<p class=\"verdict fail\">The linear model is not valid for this scene:</p>\n<ul>",
+        );
+        for reason in m.reasons.iter().take(SHOWN) {
+            let _ = write!(h, "<li>{}</li>", esc(reason));
+        }
+        if m.reasons.len() > SHOWN {
+            let _ = write!(h, "<li>… and {} more</li>", m.reasons.len() - SHOWN);
+        }
+        h.push_str("</ul>\n");
+    }
+    let _ = writeln!(
+        h,
+        "<p>Thresholds: NRMSE {:.1} %, largest pitch {:.1}°. Largest pitch in the engine {:.2}°; wheels airborne {:.3} s in all, at most {:.1} cm above the road.</p>",
+        r.options.compare.nrmse_threshold * 100.0,
+        r.options.compare.max_pitch_rad.to_degrees(),
+        m.max_pitch_deg,
+        m.lift_off_duration_s,
+        m.max_lift_off_gap_m * 100.0
+    );
+    Ok(())
+}
