@@ -5,6 +5,8 @@ use crate::linear::frf::FrequencyResponse;
 use crate::linear::{Mode, ModeKind};
 use crate::plot::{de, draw_legend, Figure};
 use crate::vehicle::Vehicle;
+use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -12,6 +14,12 @@ const BLUE: RGBColor = RGBColor(20, 60, 160);
 const ORANGE: RGBColor = RGBColor(220, 90, 20);
 const GREEN: RGBColor = RGBColor(30, 150, 60);
 
+/// A chart on x–y axes `X`, `Y`.
+type Chart<'a, DB, X, Y> = ChartContext<'a, DB, Cartesian2d<X, Y>>;
+/// A chart with linear axes.
+type LinearChart<'a, DB> = Chart<'a, DB, RangedCoordf64, RangedCoordf64>;
+
+/// The span of the finite values in `data`, padded by 8 % (−1 to 1 if there are none).
 fn range(data: &[&[f64]]) -> (f64, f64) {
     let (lo, hi) = data
         .iter()
@@ -27,6 +35,82 @@ fn range(data: &[&[f64]]) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
+/// Draws the axes of `chart` with their descriptions, labels `label_px` and descriptions
+/// `desc_px` high, and no fine grid.
+fn mesh<DB, X, Y>(
+    chart: &mut Chart<'_, DB, X, Y>,
+    (x_desc, y_desc): (&str, &str),
+    (label_px, desc_px): (u32, u32),
+) -> Result<(), String>
+where
+    DB: DrawingBackend,
+    X: Ranged + ValueFormatter<X::ValueType>,
+    Y: Ranged + ValueFormatter<Y::ValueType>,
+{
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .label_style(("sans-serif", label_px))
+        .axis_desc_style(("sans-serif", desc_px))
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(de)
+}
+
+/// A panel of a stacked figure (frequency response, comfort): the chart over `x` and `y` on
+/// `area`, its axes drawn.
+fn panel<'a, DB, X, Y>(
+    area: &'a DrawingArea<DB, Shift>,
+    x: X,
+    y: Y,
+    desc: (&str, &str),
+) -> Result<Chart<'a, DB, X::CoordDescType, Y::CoordDescType>, String>
+where
+    DB: DrawingBackend,
+    X: AsRangedCoord,
+    Y: AsRangedCoord,
+    X::CoordDescType: ValueFormatter<X::Value>,
+    Y::CoordDescType: ValueFormatter<Y::Value>,
+{
+    let mut chart = ChartBuilder::on(area)
+        .margin(10)
+        .x_label_area_size(36)
+        .y_label_area_size(70)
+        .build_cartesian_2d(x, y)
+        .map_err(de)?;
+    mesh(&mut chart, desc, (13, 14))?;
+    Ok(chart)
+}
+
+/// Thin red vertical lines from `lo` to `hi` at each of `xs`, the first labelled `label`.
+fn vertical_marks<'a, DB, X, Y>(
+    chart: &mut Chart<'a, DB, X, Y>,
+    xs: &[f64],
+    (lo, hi): (f64, f64),
+    label: &str,
+) -> Result<(), String>
+where
+    DB: DrawingBackend + 'a,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    for (i, &x) in xs.iter().enumerate() {
+        let s = chart
+            .draw_series(LineSeries::new(
+                [(x, lo), (x, hi)],
+                RED.mix(0.6).stroke_width(1),
+            ))
+            .map_err(de)?;
+        if i == 0 {
+            s.label(label).legend(|(x, y)| {
+                PathElement::new(vec![(x, y), (x + 24, y)], RED.mix(0.6).stroke_width(2))
+            });
+        }
+    }
+    Ok(())
+}
+
 /// Each mode's shape: the body line at its two extremes about the static line, the axles and
 /// the oscillation centre (node), in the x–y plane (x forward).
 pub struct ModeShapesFigure<'a> {
@@ -40,126 +124,147 @@ impl Figure for ModeShapesFigure<'_> {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
         root.fill(&WHITE).map_err(de)?;
         let panels = root.split_evenly((1, self.modes.len().max(1)));
-        let (lf, lr) = (
+        let axles = (
             self.vehicle.front.cg_distance_m,
             self.vehicle.rear.cg_distance_m,
         );
         for (panel, m) in panels.iter().zip(self.modes) {
-            let (y, theta) = (m.shape[0], m.shape[1]);
-            // Scale so the larger axle displacement is 0.25 m on the drawing.
-            let disp = |x: f64| y + x * theta;
-            let scale = 0.25 / disp(lf).abs().max(disp(-lr).abs()).max(1e-12);
-            let node = m.node_x_m;
-            let x_lo = (-lr - 0.3).min(if node.is_finite() { node - 0.3 } else { 0.0 });
-            let x_hi = (lf + 0.3).max(if node.is_finite() { node + 0.3 } else { 0.0 });
-            let kind = match m.kind {
-                ModeKind::Bounce => "bounce",
-                ModeKind::Pitch => "pitch",
-            };
-            let where_ = if node.is_finite() {
-                format!(
-                    "node {:.3} m {}",
-                    node.abs(),
-                    if node >= 0.0 {
-                        "ahead of CG"
-                    } else {
-                        "behind CG"
-                    }
-                )
-            } else {
-                "pure heave".to_string()
-            };
-            let mut chart = ChartBuilder::on(panel)
-                .caption(
-                    format!("{kind} mode, {:.3} Hz — {where_}", m.frequency_hz),
-                    ("sans-serif", 18),
-                )
-                .margin(14)
-                .x_label_area_size(36)
-                .y_label_area_size(50)
-                .build_cartesian_2d(x_lo..x_hi, -0.45..0.45)
-                .map_err(de)?;
-            chart
-                .configure_mesh()
-                .x_desc("x, m (forward of the CG)")
-                .y_desc("displacement (scaled)")
-                .label_style(("sans-serif", 13))
-                .axis_desc_style(("sans-serif", 14))
-                .light_line_style(WHITE.mix(0.0))
-                .draw()
-                .map_err(de)?;
-            // Static body, and the extended line through the node.
-            chart
-                .draw_series(LineSeries::new(
-                    [(-lr, 0.0), (lf, 0.0)],
-                    BLACK.mix(0.5).stroke_width(2),
-                ))
-                .map_err(de)?
-                .label("body at rest")
-                .legend(|(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], BLACK.mix(0.5).stroke_width(2))
-                });
-            for (sign, color, label) in [(1.0, BLUE, "extreme +"), (-1.0, ORANGE, "extreme −")] {
-                let f = |x: f64| sign * scale * disp(x);
-                chart
-                    .draw_series(LineSeries::new(
-                        [(x_lo, f(x_lo)), (x_hi, f(x_hi))],
-                        color.mix(0.35).stroke_width(1),
-                    ))
-                    .map_err(de)?;
-                chart
-                    .draw_series(LineSeries::new(
-                        [(-lr, f(-lr)), (lf, f(lf))],
-                        color.stroke_width(4),
-                    ))
-                    .map_err(de)?
-                    .label(label)
-                    .legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(4))
-                    });
-            }
-            // Axles (triangles under the body ends) and the CG.
-            for (x, name) in [(-lr, "rear"), (lf, "front")] {
-                chart
-                    .draw_series(std::iter::once(TriangleMarker::new(
-                        (x, -0.38),
-                        8,
-                        BLACK.filled(),
-                    )))
-                    .map_err(de)?;
-                chart
-                    .draw_series(std::iter::once(Text::new(
-                        name,
-                        (x - 0.06, -0.33),
-                        ("sans-serif", 13),
-                    )))
-                    .map_err(de)?;
-            }
-            chart
-                .draw_series(std::iter::once(Cross::new(
-                    (0.0, 0.0),
-                    6,
-                    BLACK.stroke_width(2),
-                )))
-                .map_err(de)?;
-            chart
-                .draw_series(std::iter::once(Text::new(
-                    "CG",
-                    (0.02, 0.04),
-                    ("sans-serif", 13),
-                )))
-                .map_err(de)?;
-            if node.is_finite() {
-                chart
-                    .draw_series(std::iter::once(Circle::new((node, 0.0), 7, RED.filled())))
-                    .map_err(de)?
-                    .label("oscillation centre (node)")
-                    .legend(|(x, y)| Circle::new((x + 10, y), 5, RED.filled()));
-            }
-            draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 12)?;
+            draw_mode(panel, axles, m)?;
         }
         Ok(())
     }
+}
+
+/// One mode's panel; `(lf, lr)` are the axles' distances from the CG, m.
+fn draw_mode<DB: DrawingBackend>(
+    panel: &DrawingArea<DB, Shift>,
+    (lf, lr): (f64, f64),
+    m: &Mode,
+) -> Result<(), String> {
+    let (y, theta) = (m.shape[0], m.shape[1]);
+    // Scale so the larger axle displacement is 0.25 m on the drawing.
+    let disp = |x: f64| y + x * theta;
+    let scale = 0.25 / disp(lf).abs().max(disp(-lr).abs()).max(1e-12);
+    let node = m.node_x_m;
+    let x_lo = (-lr - 0.3).min(if node.is_finite() { node - 0.3 } else { 0.0 });
+    let x_hi = (lf + 0.3).max(if node.is_finite() { node + 0.3 } else { 0.0 });
+    let mut chart = ChartBuilder::on(panel)
+        .caption(mode_title(m), ("sans-serif", 18))
+        .margin(14)
+        .x_label_area_size(36)
+        .y_label_area_size(50)
+        .build_cartesian_2d(x_lo..x_hi, -0.45..0.45)
+        .map_err(de)?;
+    mesh(
+        &mut chart,
+        ("x, m (forward of the CG)", "displacement (scaled)"),
+        (13, 14),
+    )?;
+    draw_body(&mut chart, (lf, lr), (x_lo, x_hi), |x| scale * disp(x))?;
+    draw_car(&mut chart, (lf, lr), node)?;
+    draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 12)
+}
+
+/// "bounce mode, 2.765 Hz — node 1.234 m ahead of CG".
+fn mode_title(m: &Mode) -> String {
+    let kind = match m.kind {
+        ModeKind::Bounce => "bounce",
+        ModeKind::Pitch => "pitch",
+    };
+    let node = m.node_x_m;
+    let where_ = if node.is_finite() {
+        format!(
+            "node {:.3} m {}",
+            node.abs(),
+            if node >= 0.0 {
+                "ahead of CG"
+            } else {
+                "behind CG"
+            }
+        )
+    } else {
+        "pure heave".to_string()
+    };
+    format!("{kind} mode, {:.3} Hz — {where_}", m.frequency_hz)
+}
+
+/// The body at rest, and at each extreme of `line` (the scaled displacement at x) the body
+/// (thick, between the axles) and its extension over the panel (thin, through the node).
+fn draw_body<DB: DrawingBackend>(
+    chart: &mut LinearChart<'_, DB>,
+    (lf, lr): (f64, f64),
+    (x_lo, x_hi): (f64, f64),
+    line: impl Fn(f64) -> f64,
+) -> Result<(), String> {
+    chart
+        .draw_series(LineSeries::new(
+            [(-lr, 0.0), (lf, 0.0)],
+            BLACK.mix(0.5).stroke_width(2),
+        ))
+        .map_err(de)?
+        .label("body at rest")
+        .legend(|(x, y)| {
+            PathElement::new(vec![(x, y), (x + 20, y)], BLACK.mix(0.5).stroke_width(2))
+        });
+    for (sign, color, label) in [(1.0, BLUE, "extreme +"), (-1.0, ORANGE, "extreme −")] {
+        let f = |x: f64| sign * line(x);
+        chart
+            .draw_series(LineSeries::new(
+                [(x_lo, f(x_lo)), (x_hi, f(x_hi))],
+                color.mix(0.35).stroke_width(1),
+            ))
+            .map_err(de)?;
+        chart
+            .draw_series(LineSeries::new(
+                [(-lr, f(-lr)), (lf, f(lf))],
+                color.stroke_width(4),
+            ))
+            .map_err(de)?
+            .label(label)
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(4))
+            });
+    }
+    Ok(())
+}
+
+/// The axles (triangles under the body ends), the CG, and the node if there is one.
+fn draw_car<DB: DrawingBackend>(
+    chart: &mut LinearChart<'_, DB>,
+    (lf, lr): (f64, f64),
+    node: f64,
+) -> Result<(), String> {
+    let font = ("sans-serif", 13);
+    for (x, name) in [(-lr, "rear"), (lf, "front")] {
+        chart
+            .draw_series(std::iter::once(TriangleMarker::new(
+                (x, -0.38),
+                8,
+                BLACK.filled(),
+            )))
+            .map_err(de)?;
+        chart
+            .draw_series(std::iter::once(Text::new(name, (x - 0.06, -0.33), font)))
+            .map_err(de)?;
+    }
+    chart
+        .draw_series(std::iter::once(Cross::new(
+            (0.0, 0.0),
+            6,
+            BLACK.stroke_width(2),
+        )))
+        .map_err(de)?;
+    chart
+        .draw_series(std::iter::once(Text::new("CG", (0.02, 0.04), font)))
+        .map_err(de)?;
+    if node.is_finite() {
+        chart
+            .draw_series(std::iter::once(Circle::new((node, 0.0), 7, RED.filled())))
+            .map_err(de)?
+            .label("oscillation centre (node)")
+            .legend(|(x, y)| Circle::new((x + 10, y), 5, RED.filled()));
+    }
+    Ok(())
 }
 
 /// The road input at the wheel centres over time (the paper's Fig. 4).
@@ -186,15 +291,7 @@ impl Figure for RoadInputFigure<'_> {
             .y_label_area_size(70)
             .build_cartesian_2d(0.0..t_end, lo..hi)
             .map_err(de)?;
-        chart
-            .configure_mesh()
-            .x_desc("time, s")
-            .y_desc("wheel-centre input, m")
-            .label_style(("sans-serif", 14))
-            .axis_desc_style(("sans-serif", 16))
-            .light_line_style(WHITE.mix(0.0))
-            .draw()
-            .map_err(de)?;
+        mesh(&mut chart, ("time, s", "wheel-centre input, m"), (14, 16))?;
         for (d, color, label) in [(self.front_m, BLUE, "front"), (self.rear_m, ORANGE, "rear")] {
             chart
                 .draw_series(LineSeries::new(
@@ -231,10 +328,6 @@ impl Figure for FrfFigure<'_> {
             .titled(self.title, ("sans-serif", 20).into_font())
             .map_err(de)?;
         let f = self.frf.frequencies_hz();
-        let (f_lo, f_hi) = (
-            f.first().copied().unwrap_or(0.1),
-            f.last().copied().unwrap_or(10.0),
-        );
         let panels = root.split_evenly((3, 1));
         let series: [(&str, Vec<f64>, &[f64]); 3] = [
             (
@@ -254,47 +347,41 @@ impl Figure for FrfFigure<'_> {
             ),
         ];
         for (panel, (ylabel, gain, notches)) in panels.iter().zip(series.iter()) {
-            let hi = gain.iter().fold(0.0f64, |m, v| m.max(*v)) * 1.08 + 1e-12;
-            let mut chart = ChartBuilder::on(panel)
-                .margin(10)
-                .x_label_area_size(36)
-                .y_label_area_size(70)
-                .build_cartesian_2d((f_lo..f_hi).log_scale(), 0.0..hi)
-                .map_err(de)?;
-            chart
-                .configure_mesh()
-                .x_desc("frequency, Hz")
-                .y_desc(*ylabel)
-                .label_style(("sans-serif", 13))
-                .axis_desc_style(("sans-serif", 14))
-                .light_line_style(WHITE.mix(0.0))
-                .draw()
-                .map_err(de)?;
-            chart
-                .draw_series(LineSeries::new(
-                    f.iter().copied().zip(gain.iter().copied()),
-                    BLUE.stroke_width(2),
-                ))
-                .map_err(de)?
-                .label("gain (wheelbase delay at the scene speed)")
-                .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], BLUE.stroke_width(3)));
-            for (i, &n) in notches.iter().enumerate() {
-                let s = chart
-                    .draw_series(LineSeries::new(
-                        [(n, 0.0), (n, hi)],
-                        RED.mix(0.6).stroke_width(1),
-                    ))
-                    .map_err(de)?;
-                if i == 0 {
-                    s.label("wheelbase notch").legend(|(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 24, y)], RED.mix(0.6).stroke_width(2))
-                    });
-                }
-            }
-            draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 13)?;
+            draw_gain(panel, &f, ylabel, gain, notches)?;
         }
         Ok(())
     }
+}
+
+/// One gain over frequency `f`, Hz, with its notches marked.
+fn draw_gain<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    f: &[f64],
+    ylabel: &str,
+    gain: &[f64],
+    notches: &[f64],
+) -> Result<(), String> {
+    let (f_lo, f_hi) = (
+        f.first().copied().unwrap_or(0.1),
+        f.last().copied().unwrap_or(10.0),
+    );
+    let hi = gain.iter().fold(0.0f64, |m, v| m.max(*v)) * 1.08 + 1e-12;
+    let mut chart = panel(
+        area,
+        (f_lo..f_hi).log_scale(),
+        0.0..hi,
+        ("frequency, Hz", ylabel),
+    )?;
+    chart
+        .draw_series(LineSeries::new(
+            f.iter().copied().zip(gain.iter().copied()),
+            BLUE.stroke_width(2),
+        ))
+        .map_err(de)?
+        .label("gain (wheelbase delay at the scene speed)")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], BLUE.stroke_width(3)));
+    vertical_marks(&mut chart, notches, (0.0, hi), "wheelbase notch")?;
+    draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 13)
 }
 
 /// Ride comfort on a random road: the road under the front wheel, the seat acceleration
@@ -325,25 +412,24 @@ impl Figure for ComfortFigure<'_> {
             .titled(self.title, ("sans-serif", 20).into_font())
             .map_err(de)?;
         let panels = root.split_evenly((3, 1));
-        // Road.
+        self.draw_road(&panels[0])?;
+        self.draw_accelerations(&panels[1])?;
+        self.draw_weighting(&panels[2])
+    }
+}
+
+impl ComfortFigure<'_> {
+    /// The road height, cm, along the track.
+    fn draw_road<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<(), String> {
         let s_lo = self.road_s_m.first().copied().unwrap_or(0.0);
         let s_hi = self.road_s_m.last().copied().unwrap_or(1.0);
         let (lo, hi) = range(&[self.road_h_m]);
-        let mut chart = ChartBuilder::on(&panels[0])
-            .margin(10)
-            .x_label_area_size(36)
-            .y_label_area_size(70)
-            .build_cartesian_2d(s_lo..s_hi, lo * 100.0..hi * 100.0)
-            .map_err(de)?;
-        chart
-            .configure_mesh()
-            .x_desc("track position s, m")
-            .y_desc("road height, cm")
-            .label_style(("sans-serif", 13))
-            .axis_desc_style(("sans-serif", 14))
-            .light_line_style(WHITE.mix(0.0))
-            .draw()
-            .map_err(de)?;
+        let mut chart = panel(
+            area,
+            s_lo..s_hi,
+            lo * 100.0..hi * 100.0,
+            ("track position s, m", "road height, cm"),
+        )?;
         chart
             .draw_series(LineSeries::new(
                 self.road_s_m
@@ -353,24 +439,22 @@ impl Figure for ComfortFigure<'_> {
                 RGBColor(90, 70, 50).stroke_width(1),
             ))
             .map_err(de)?;
-        // Accelerations.
+        Ok(())
+    }
+
+    /// The seat acceleration over time, unweighted and W_k-weighted.
+    fn draw_accelerations<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, Shift>,
+    ) -> Result<(), String> {
         let t_end = self.t_s.last().copied().unwrap_or(1.0);
         let (lo, hi) = range(&[self.seat_m_s2, self.weighted_m_s2]);
-        let mut chart = ChartBuilder::on(&panels[1])
-            .margin(10)
-            .x_label_area_size(36)
-            .y_label_area_size(70)
-            .build_cartesian_2d(0.0..t_end, lo..hi)
-            .map_err(de)?;
-        chart
-            .configure_mesh()
-            .x_desc("time, s")
-            .y_desc("seat acceleration, m/s²")
-            .label_style(("sans-serif", 13))
-            .axis_desc_style(("sans-serif", 14))
-            .light_line_style(WHITE.mix(0.0))
-            .draw()
-            .map_err(de)?;
+        let mut chart = panel(
+            area,
+            0.0..t_end,
+            lo..hi,
+            ("time, s", "seat acceleration, m/s²"),
+        )?;
         let aw = self.aw_m_s2;
         for (d, color, label) in [
             (self.seat_m_s2, BLUE.mix(0.5), "unweighted".to_string()),
@@ -391,23 +475,20 @@ impl Figure for ComfortFigure<'_> {
                     PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(3))
                 });
         }
-        draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 13)?;
-        // W_k.
-        let mut chart = ChartBuilder::on(&panels[2])
-            .margin(10)
-            .x_label_area_size(36)
-            .y_label_area_size(70)
-            .build_cartesian_2d((0.1f64..200.0).log_scale(), (0.01f64..2.0).log_scale())
-            .map_err(de)?;
-        chart
-            .configure_mesh()
-            .x_desc("frequency, Hz")
-            .y_desc("|W_k| (ISO 2631-1)")
-            .label_style(("sans-serif", 13))
-            .axis_desc_style(("sans-serif", 14))
-            .light_line_style(WHITE.mix(0.0))
-            .draw()
-            .map_err(de)?;
+        draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 13)
+    }
+
+    /// The W_k weighting over frequency with the car's natural frequencies.
+    fn draw_weighting<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, Shift>,
+    ) -> Result<(), String> {
+        let mut chart = panel(
+            area,
+            (0.1f64..200.0).log_scale(),
+            (0.01f64..2.0).log_scale(),
+            ("frequency, Hz", "|W_k| (ISO 2631-1)"),
+        )?;
         let curve: Vec<(f64, f64)> = (0..=400)
             .map(|i| {
                 let f = 0.1 * 2000f64.powf(i as f64 / 400.0);
@@ -419,20 +500,12 @@ impl Figure for ComfortFigure<'_> {
             .map_err(de)?
             .label("W_k weighting")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], GREEN.stroke_width(3)));
-        for (i, &f) in self.mode_hz.iter().enumerate() {
-            let s = chart
-                .draw_series(LineSeries::new(
-                    [(f, 0.01), (f, 2.0)],
-                    RED.mix(0.6).stroke_width(1),
-                ))
-                .map_err(de)?;
-            if i == 0 {
-                s.label("natural frequencies of the car").legend(|(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 24, y)], RED.mix(0.6).stroke_width(2))
-                });
-            }
-        }
-        draw_legend(&mut chart, SeriesLabelPosition::LowerLeft, 13)?;
-        Ok(())
+        vertical_marks(
+            &mut chart,
+            self.mode_hz,
+            (0.01, 2.0),
+            "natural frequencies of the car",
+        )?;
+        draw_legend(&mut chart, SeriesLabelPosition::LowerLeft, 13)
     }
 }
