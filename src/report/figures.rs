@@ -1,4 +1,4 @@
-//! The report's figures (besides [`crate::plot::CompareFigure`], which it reuses).
+//! The report's figures (besides [`crate::compare::CompareFigure`], which it reuses).
 
 use crate::comfort;
 use crate::linear::frf::FrequencyResponse;

@@ -5,7 +5,7 @@
 //!
 //! [`build`] computes everything into a [`Report`], [`to_html`] renders it (the page in
 //! `html.rs`, one function per entry of [`SECTIONS`] in `sections.rs`, the style sheet in
-//! `report.css`), and [`write`] does both and writes the file.
+//! `report.css`), and [`write()`] does both and writes the file.
 
 mod build;
 pub mod figures;

@@ -27,7 +27,7 @@ pub const SECTIONS: [(&str, &str); 8] = [
 ];
 
 /// Appends one section's body to the page.
-pub(super) type Writer = fn(&mut String, &Report) -> Result<(), ReportError>;
+type Writer = fn(&mut String, &Report) -> Result<(), ReportError>;
 
 /// The writer of each of [`SECTIONS`], in the same order.
 pub(super) const WRITERS: [Writer; 8] = [
