@@ -1,8 +1,9 @@
 //! `halfcar modes SCENE [--json]`.
 
 use anyhow::Result;
-use halfcar::linear::modes;
-use halfcar::{criteria, AxleId, Scene};
+use halfcar::criteria::Criterion;
+use halfcar::linear::{modes, Mode};
+use halfcar::{criteria, AxleId, Scene, Vehicle};
 use serde_json::json;
 use std::path::PathBuf;
 
@@ -18,31 +19,58 @@ pub struct Args {
 
 pub fn run(args: Args) -> Result<()> {
     let scene = Scene::load(&args.scene)?;
-    let v = &scene.vehicle();
+    let v = scene.vehicle();
     let modes = modes(v);
     let criteria = criteria::evaluate(v, &modes);
-    let axle = |id: AxleId| {
-        let a = v.axle(id);
-        json!({
-            "stiffness_n_per_m": a.stiffness_n_per_m,
-            "damping_ns_per_m": a.damping_ns_per_m,
-            "damping_ratio": v.damping_ratio(id),
-            "static_load_n": v.static_load_n(id),
-            "static_sag_m": v.static_sag_m(id),
-            "ride_frequency_hz": v.ride_frequency_hz(id),
-            "cg_distance_m": a.cg_distance_m,
-        })
-    };
     if args.json {
         super::print_json(&json!({
             "modes": modes,
-            "axles": {"front": axle(AxleId::Front), "rear": axle(AxleId::Rear)},
+            "axles": {"front": axle_json(v, AxleId::Front), "rear": axle_json(v, AxleId::Rear)},
             "criteria": criteria,
             "scene": scene.name(),
         }));
         return Ok(());
     }
     println!("{}\n", scene.name());
+    print_modes(&modes);
+    print_axles(v);
+    print_criteria(&criteria);
+    Ok(())
+}
+
+/// An axle's values as JSON (`docs/json.md`); the tyre's keys only for a car with tyres.
+fn axle_json(v: &Vehicle, id: AxleId) -> serde_json::Value {
+    let a = v.axle(id);
+    let mut j = json!({
+        "stiffness_n_per_m": a.stiffness_n_per_m,
+        "damping_ns_per_m": a.damping_ns_per_m,
+        "damping_ratio": v.damping_ratio(id),
+        "static_load_n": v.static_load_n(id),
+        "static_sag_m": v.static_sag_m(id),
+        "ride_frequency_hz": v.ride_frequency_hz(id),
+        "cg_distance_m": a.cg_distance_m,
+    });
+    if let (Some(t), Some(map)) = (a.tyre, j.as_object_mut()) {
+        let load = v.static_tyre_load_n(id);
+        for (key, value) in [
+            (
+                "equivalent_stiffness_n_per_m",
+                a.equivalent_stiffness_n_per_m(),
+            ),
+            ("unsprung_mass_kg", t.unsprung_mass_kg),
+            ("tyre_stiffness_n_per_m", t.stiffness_n_per_m),
+            ("tyre_damping_ns_per_m", t.damping_ns_per_m),
+            ("tyre_max_deflection_m", t.max_deflection_m),
+            ("static_tyre_load_n", load),
+            ("static_tyre_deflection_m", load / t.stiffness_n_per_m),
+        ] {
+            map.insert(key.into(), json!(value));
+        }
+    }
+    j
+}
+
+fn print_modes(modes: &[Mode]) {
     let w = modes
         .iter()
         .map(|m| m.kind.name().len())
@@ -53,7 +81,7 @@ pub fn run(args: Args) -> Result<()> {
         "{:<w$} {:>9} {:>12} {:>9} {:>11} {:>16}",
         "mode", "f_n (Hz)", "f_damped (Hz)", "zeta", "Y/Θ (m)", "centre x (m)"
     );
-    for m in &modes {
+    for m in modes {
         let place = if m.node_x_m >= 0.0 { "ahead" } else { "behind" };
         println!(
             "{:<w$} {:>9.3} {:>12.3} {:>9.3} {:>11.3} {:>8.3} {}",
@@ -66,6 +94,9 @@ pub fn run(args: Args) -> Result<()> {
             place
         );
     }
+}
+
+fn print_axles(v: &Vehicle) {
     println!(
         "\n{:<6} {:>12} {:>12} {:>8} {:>13} {:>12}",
         "axle", "k (N/m)", "c (N·s/m)", "zeta", "load (N)", "f_ride (Hz)"
@@ -82,8 +113,24 @@ pub fn run(args: Args) -> Result<()> {
             v.ride_frequency_hz(id)
         );
     }
+    for id in AxleId::BOTH {
+        if let Some(t) = v.axle(id).tyre {
+            println!(
+                "{:<6} tyre {:.0} N/m, {:.1} N·s/m, unsprung {:.2} kg, rim strike at {:.4} m; equivalent k {:.2} N/m",
+                id.name(),
+                t.stiffness_n_per_m,
+                t.damping_ns_per_m,
+                t.unsprung_mass_kg,
+                t.max_deflection_m,
+                v.axle(id).equivalent_stiffness_n_per_m()
+            );
+        }
+    }
+}
+
+fn print_criteria(criteria: &[Criterion]) {
     println!("\ncriteria:");
-    for c in &criteria {
+    for c in criteria {
         let range = match (c.min, c.max) {
             (Some(a), Some(b)) => format!("{a}–{b}"),
             (Some(a), None) => format!(">= {a}"),
@@ -100,5 +147,4 @@ pub fn run(args: Args) -> Result<()> {
             c.source
         );
     }
-    Ok(())
 }

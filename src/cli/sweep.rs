@@ -3,9 +3,10 @@
 
 use super::UsageError;
 use anyhow::{Context, Result};
+use halfcar::compare::CompareOptions;
 use halfcar::plot;
 use halfcar::scene::SceneDocument;
-use halfcar::sweep::{check_metric, Axis, Shard, Sweep, SweepError, SweepFigure};
+use halfcar::sweep::{check_metric, Axis, Shard, Sweep, SweepError, SweepFigure, SweepResults};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::Write;
 use std::path::PathBuf;
@@ -80,8 +81,16 @@ fn usage(e: SweepError) -> UsageError {
     })
 }
 
-pub fn run(args: Args) -> Result<()> {
-    // Everything is checked before any point runs.
+/// The checked arguments of a sweep: everything is checked before any point runs.
+struct Plan {
+    options: CompareOptions,
+    shard: Shard,
+    metric: &'static str,
+    threads: usize,
+    sweep: Sweep,
+}
+
+fn plan(args: &Args) -> Result<Plan> {
     let options = args.verdict.options()?;
     let axes = args
         .set
@@ -118,10 +127,21 @@ pub fn run(args: Args) -> Result<()> {
     // The file's own errors first, with their line and column; the file is read once.
     let doc = SceneDocument::load(&args.scene)?;
     let sweep = Sweep::new(doc, axes).map_err(usage)?;
-    let range = shard.range(sweep.len());
+    Ok(Plan {
+        options,
+        shard,
+        metric,
+        threads,
+        sweep,
+    })
+}
 
+/// Runs the plan's points on its threads, with a progress bar on stderr; returns the
+/// results and the wall time, s.
+fn execute(p: &Plan) -> Result<(SweepResults, f64)> {
+    let range = p.shard.range(p.sweep.len());
     let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
+        .num_threads(p.threads)
         .build()
         .context("cannot start the worker threads")?;
     let bar = ProgressBar::with_draw_target(Some(range.len() as u64), ProgressDrawTarget::stderr());
@@ -132,11 +152,15 @@ pub fn run(args: Args) -> Result<()> {
         .expect("the template is valid"),
     );
     let started = Instant::now();
-    let points = range.len();
-    let results = pool.install(|| sweep.run(range, &options, &|| bar.inc(1)));
+    let results = pool.install(|| p.sweep.run(range, &p.options, &|| bar.inc(1)));
     bar.finish_and_clear();
-    let elapsed_s = started.elapsed().as_secs_f64();
+    Ok((results, started.elapsed().as_secs_f64()))
+}
 
+pub fn run(args: Args) -> Result<()> {
+    let p = plan(&args)?;
+    let (results, elapsed_s) = execute(&p)?;
+    let points = results.rows.len();
     let table = results.to_table(!args.no_timing);
     match &args.csv {
         Some(path) => table.save_csv(path)?,
@@ -149,21 +173,19 @@ pub fn run(args: Args) -> Result<()> {
         }
     }
     if let Some(path) = &args.plot {
-        plot::render(
-            path,
-            (1400, 900),
-            &SweepFigure {
-                title: &sweep.name,
-                axes: &sweep.axes,
-                metric,
-                results: &results,
-            },
-        )
-        .with_context(|| format!("sweep plot of {}", args.scene.display()))?;
+        let figure = SweepFigure {
+            title: &p.sweep.name,
+            axes: &p.sweep.axes,
+            metric: p.metric,
+            results: &results,
+        };
+        plot::render(path, (1400, 900), &figure)
+            .with_context(|| format!("sweep plot of {}", args.scene.display()))?;
     }
+    let threads = p.threads;
     eprintln!(
         "halfcar sweep: {points} of {} points in {elapsed_s:.2} s ({:.1} points/s, {threads} thread{}); linear model valid at {}",
-        sweep.len(),
+        p.sweep.len(),
         points as f64 / elapsed_s.max(1e-9),
         if threads == 1 { "" } else { "s" },
         results.valid(),

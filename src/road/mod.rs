@@ -138,38 +138,41 @@ impl Shape {
     /// Height of the top surface at `s_m`, m (for the circle: its upper half, 0 outside).
     pub fn height_m(&self, s_m: f64) -> f64 {
         use std::f64::consts::{PI, TAU};
+        let inside = |u: f64, l: f64| (0.0..=l).contains(&u);
         match *self {
             Shape::Circle {
                 centre_s_m,
-                radius_m,
+                radius_m: r,
             } => {
                 let dx = s_m - centre_s_m;
-                if dx.abs() <= radius_m {
-                    radius_m + (radius_m * radius_m - dx * dx).sqrt()
+                let top = || r + (r * r - dx * dx).sqrt();
+                if dx.abs() <= r {
+                    top()
                 } else {
                     0.0
                 }
             }
             Shape::Haversine {
                 start_s_m,
-                height_m,
-                length_m,
+                height_m: h,
+                length_m: l,
             } => {
                 let u = s_m - start_s_m;
-                if (0.0..=length_m).contains(&u) {
-                    height_m / 2.0 * (1.0 - (TAU * u / length_m).cos())
+                let wave = || h / 2.0 * (1.0 - (TAU * u / l).cos());
+                if inside(u, l) {
+                    wave()
                 } else {
                     0.0
                 }
             }
             Shape::HalfSine {
                 start_s_m,
-                height_m,
-                length_m,
+                height_m: h,
+                length_m: l,
             } => {
                 let u = s_m - start_s_m;
-                if (0.0..=length_m).contains(&u) {
-                    height_m * (PI * u / length_m).sin()
+                if inside(u, l) {
+                    h * (PI * u / l).sin()
                 } else {
                     0.0
                 }
@@ -198,27 +201,28 @@ impl Shape {
             }
             Shape::Ramp {
                 start_s_m,
-                height_m,
-                length_m,
+                height_m: h,
+                length_m: l,
             } => {
                 let u = s_m - start_s_m;
                 if u <= 0.0 {
                     0.0
-                } else if u >= length_m {
-                    height_m
+                } else if u >= l {
+                    h
                 } else {
-                    height_m * u / length_m
+                    h * u / l
                 }
             }
             Shape::Washboard {
                 start_s_m,
-                amplitude_m,
-                wavelength_m,
+                amplitude_m: a,
+                wavelength_m: l,
                 count,
             } => {
                 let u = s_m - start_s_m;
-                if u >= 0.0 && u <= wavelength_m * count as f64 {
-                    amplitude_m * (1.0 - (TAU * u / wavelength_m).cos())
+                let wave = || a * (1.0 - (TAU * u / l).cos());
+                if inside(u, l * count as f64) {
+                    wave()
                 } else {
                     0.0
                 }
@@ -227,21 +231,23 @@ impl Shape {
                 start_s_m,
                 dx_m,
                 ref heights,
-            } => {
-                let u = (s_m - start_s_m) / dx_m;
-                let last = heights.len().saturating_sub(1);
-                if !(u >= 0.0 && u <= last as f64) || heights.is_empty() {
-                    return 0.0;
-                }
-                let j = (u.floor() as usize).min(last.saturating_sub(1));
-                let f = u - j as f64;
-                if last == 0 {
-                    heights[0]
-                } else {
-                    heights[j] + f * (heights[j + 1] - heights[j])
-                }
-            }
+            } => sampled_height_m(heights, (s_m - start_s_m) / dx_m),
         }
+    }
+}
+
+/// A sampled profile at `u` samples from its start: linear between samples, 0 outside.
+fn sampled_height_m(heights: &[f64], u: f64) -> f64 {
+    let last = heights.len().saturating_sub(1);
+    if !(u >= 0.0 && u <= last as f64) || heights.is_empty() {
+        return 0.0;
+    }
+    let j = (u.floor() as usize).min(last.saturating_sub(1));
+    let f = u - j as f64;
+    if last == 0 {
+        heights[0]
+    } else {
+        heights[j] + f * (heights[j + 1] - heights[j])
     }
 }
 

@@ -36,72 +36,7 @@ pub(crate) fn set_number(doc: &mut toml::Table, key: &str, value: f64) -> Result
         why,
     };
     let parts: Vec<&str> = key.split('.').collect();
-    let mut table = doc;
-    let mut i = 0;
-    while i + 1 < parts.len() {
-        let part = parts[i];
-        let prefix = parts[..=i].join(".");
-        if part.parse::<usize>().is_ok() {
-            return Err(err(format!(
-                "`{prefix}`: an index must follow an array name"
-            )));
-        }
-        let next_is_index = parts[i + 1].parse::<usize>().ok();
-        if !table.contains_key(part) {
-            if let Some(n) = next_is_index {
-                return Err(err(format!(
-                    "the scene has no `{prefix}` entries, so no `{prefix}.{n}`"
-                )));
-            }
-            table.insert(part.to_string(), toml::Value::Table(toml::Table::new()));
-        }
-        let entry = table.get_mut(part).expect("present or just inserted");
-        match entry {
-            toml::Value::Table(t) => {
-                if next_is_index.is_some() {
-                    return Err(err(format!("`{prefix}` is a table, not an array")));
-                }
-                table = t;
-                i += 1;
-            }
-            toml::Value::Array(items) => {
-                let Some(n) = next_is_index else {
-                    return Err(err(format!(
-                        "`{prefix}` is an array; index it from 0, as in `{prefix}.0.{}`",
-                        parts[i + 1]
-                    )));
-                };
-                let len = items.len();
-                match items.get_mut(n) {
-                    Some(toml::Value::Table(t)) => table = t,
-                    Some(other) => {
-                        return Err(err(format!(
-                            "`{prefix}.{n}` is {}, not a table",
-                            kind_of(other)
-                        )))
-                    }
-                    None => {
-                        return Err(err(format!(
-                            "the scene has {len} `{prefix}` entr{} (indices from 0), so no `{prefix}.{n}`",
-                            if len == 1 { "y" } else { "ies" }
-                        )))
-                    }
-                }
-                if i + 2 >= parts.len() {
-                    return Err(err(format!(
-                        "`{prefix}.{n}` is a table; name one of its values"
-                    )));
-                }
-                i += 2;
-            }
-            other => {
-                return Err(err(format!(
-                    "`{prefix}` is {}, not a table",
-                    kind_of(other)
-                )))
-            }
-        }
-    }
+    let table = table_of(doc, &parts).map_err(err)?;
     let leaf = parts[parts.len() - 1];
     if leaf.parse::<usize>().is_ok() {
         return Err(err(format!("`{key}` ends in an index; name a value")));
@@ -129,6 +64,70 @@ pub(crate) fn set_number(doc: &mut toml::Table, key: &str, value: f64) -> Result
         }
     }
     Ok(())
+}
+
+/// The table that holds the last part of the dotted key `parts`: walks the tables and
+/// indexed arrays of `doc`, creating missing tables. The error says why, in words.
+fn table_of<'a>(doc: &'a mut toml::Table, parts: &[&str]) -> Result<&'a mut toml::Table, String> {
+    let mut table = doc;
+    let mut i = 0;
+    while i + 1 < parts.len() {
+        let part = parts[i];
+        let prefix = parts[..=i].join(".");
+        if part.parse::<usize>().is_ok() {
+            return Err(format!("`{prefix}`: an index must follow an array name"));
+        }
+        let next_is_index = parts[i + 1].parse::<usize>().ok();
+        if !table.contains_key(part) {
+            if let Some(n) = next_is_index {
+                return Err(format!(
+                    "the scene has no `{prefix}` entries, so no `{prefix}.{n}`"
+                ));
+            }
+            table.insert(part.to_string(), toml::Value::Table(toml::Table::new()));
+        }
+        if next_is_index.is_some() && table.get(part).is_some_and(|v| v.is_table()) {
+            return Err(format!("`{prefix}` is a table, not an array"));
+        }
+        match table.get_mut(part).expect("present or just inserted") {
+            toml::Value::Table(t) => {
+                table = t;
+                i += 1;
+            }
+            toml::Value::Array(items) => {
+                let Some(n) = next_is_index else {
+                    return Err(format!(
+                        "`{prefix}` is an array; index it from 0, as in `{prefix}.0.{}`",
+                        parts[i + 1]
+                    ));
+                };
+                table = entry_of(items, &prefix, n)?;
+                if i + 2 >= parts.len() {
+                    return Err(format!("`{prefix}.{n}` is a table; name one of its values"));
+                }
+                i += 2;
+            }
+            other => return Err(format!("`{prefix}` is {}, not a table", kind_of(other))),
+        }
+    }
+    Ok(table)
+}
+
+/// Entry `n` of the array `prefix`, which must be a table.
+fn entry_of<'a>(
+    items: &'a mut [toml::Value],
+    prefix: &str,
+    n: usize,
+) -> Result<&'a mut toml::Table, String> {
+    let len = items.len();
+    match items.get_mut(n) {
+        Some(toml::Value::Table(t)) => Ok(t),
+        Some(other) => Err(format!("`{prefix}.{n}` is {}, not a table", kind_of(other))),
+        None => Err(format!(
+            "the scene has {len} `{prefix}` entr{} (indices from 0), so no `{prefix}.{n}`",
+            if len == 1 { "y" } else { "ies" }
+        )),
+    }
 }
 
 #[cfg(test)]
