@@ -81,10 +81,16 @@ pub fn input_onset_s(t_s: &[f64], y: &[f64], tolerance: f64) -> Option<f64> {
 /// Time intervals in which `y` is non-zero (beyond `tolerance`), as (start, end) pairs, s.
 /// An interval starts at the last sample at rest before it.
 pub fn active_intervals(t_s: &[f64], y: &[f64], tolerance: f64) -> Vec<(f64, f64)> {
+    intervals_where(t_s, y.iter().map(|v| v.abs() > tolerance))
+}
+
+/// Time intervals in which `flags` hold, as (start, end) pairs, s: from the last sample
+/// before the flag rises to the first one after it falls (or the last sample).
+pub fn intervals_where(t_s: &[f64], flags: impl IntoIterator<Item = bool>) -> Vec<(f64, f64)> {
     let mut out = Vec::new();
     let mut start = None;
-    for (k, (&t, &v)) in t_s.iter().zip(y).enumerate() {
-        match (v.abs() > tolerance, start) {
+    for (k, (&t, on)) in t_s.iter().zip(flags).enumerate() {
+        match (on, start) {
             (true, None) => start = Some(t_s[k.saturating_sub(1)]),
             (false, Some(s)) => {
                 out.push((s, t));
@@ -97,6 +103,13 @@ pub fn active_intervals(t_s: &[f64], y: &[f64], tolerance: f64) -> Vec<(f64, f64
         out.push((s, end));
     }
     out
+}
+
+/// The first time `y` crosses below `level`, interpolated between the samples either side, s.
+pub fn first_crossing_below_s(t_s: &[f64], y: &[f64], level: f64) -> Option<f64> {
+    let k = (1..t_s.len().min(y.len())).find(|&k| y[k - 1] >= level && y[k] < level)?;
+    let f = (y[k - 1] - level) / (y[k - 1] - y[k]);
+    Some(t_s[k - 1] + f * (t_s[k] - t_s[k - 1]))
 }
 
 #[cfg(test)]

@@ -236,6 +236,7 @@ fn free_vibration_matches_closed_form_modal_solution_to_1e_9() {
         pitch_rad: -0.03,
         heave_velocity_m_s: 0.2,
         pitch_velocity_rad_s: 0.4,
+        ..Default::default()
     };
     let dt = 0.001;
     let n = 4001;

@@ -145,6 +145,8 @@ pub fn to_json(c: &Comparison) -> serde_json::Value {
         "small_angle_error": m.small_angle_error,
         "steps": c.engine.steps,
         "step_cost_us": c.engine.step_cost_us,
+        "linear_tyre_pulls": m.linear_tyre_pulls,
+        "linear_rim_strikes": m.linear_rim_strikes,
     })
 }
 

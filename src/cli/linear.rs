@@ -3,9 +3,10 @@
 
 use super::UsageError;
 use anyhow::{Context, Result};
-use halfcar::linear::frf;
 use halfcar::linear::response::{road_inputs, simulate};
+use halfcar::linear::{frf, validity};
 use halfcar::series::{peak_signed, settle_time_s};
+use halfcar::AxleId;
 use halfcar::Scene;
 use serde_json::json;
 use std::path::PathBuf;
@@ -46,6 +47,11 @@ pub struct FrfArgs {
     /// Number of log-spaced frequencies (>= 2).
     #[arg(long, default_value_t = frf::DEFAULT_POINTS)]
     pub points: usize,
+}
+
+/// `{"front": …, "rear": …}` of a value per axle.
+pub fn per_axle(f: impl Fn(AxleId) -> serde_json::Value) -> serde_json::Value {
+    json!({"front": f(AxleId::Front), "rear": f(AxleId::Rear)})
 }
 
 fn round_us(d: std::time::Duration) -> f64 {
@@ -89,6 +95,10 @@ pub fn run(args: Args) -> Result<()> {
             "peak_rear_force_n": peak_signed(&r.rear_force_n),
             "csv": args.csv.as_ref().map(|p| p.display().to_string()),
             "scene": scene.name(),
+            "min_tyre_force_n": per_axle(|a| json!(validity::min_tyre_force_n(&r, scene.vehicle(), a))),
+            "max_tyre_deflection_m": r.has_tyres().then(|| per_axle(|a| json!(validity::max_tyre_deflection_m(&r, a)))),
+            "tyre_pulls": validity::tyre_pulls(&r),
+            "rim_strikes": validity::rim_strikes(&r, scene.vehicle()),
         }));
         return Ok(());
     }

@@ -1,6 +1,7 @@
 //! `halfcar run SCENE [--csv FILE] [--json] [--record FILE.mcap [--record-hz HZ]]`:
 //! the scene in the Rapier engine.
 
+use super::linear::per_axle;
 use super::print_json;
 use halfcar::engine::{self, EngineRun};
 use halfcar::scene::SceneDocument;
@@ -61,6 +62,8 @@ pub fn summary(run: &EngineRun) -> Value {
         "rear_input_start_s": run.rear_input_start_s,
         "peak_front_rise_m": halfcar::series::peak_abs(&run.wheels[0].rise_m),
         "peak_rear_rise_m": halfcar::series::peak_abs(&run.wheels[1].rise_m),
+        "min_tyre_force_n": per_axle(|a| json!(run.min_tyre_force_n[a as usize])),
+        "max_tyre_deflection_m": run.max_tyre_deflection_m.map(|d| per_axle(|a| json!(d[a as usize]))),
     })
 }
 

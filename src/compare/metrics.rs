@@ -2,7 +2,9 @@
 
 use crate::engine::{EngineRun, LiftOff};
 use crate::linear::response::LinearResponse;
+use crate::linear::validity::{self, TyreInterval};
 use crate::series::{argmax_abs, nrmse, peak_signed, settle_time_s};
+use crate::vehicle::Vehicle;
 
 use serde::Serialize;
 
@@ -84,6 +86,12 @@ pub struct Metrics {
     pub max_pitch_deg: f64,
     /// Relative error of sin θ ≈ θ at the largest pitch: 1 − sin θ / θ.
     pub small_angle_error: f64,
+    /// Intervals in which a tyre force of the envelope prediction is below zero (a car with
+    /// tyres; empty otherwise).
+    pub linear_tyre_pulls: Vec<TyreInterval>,
+    /// Intervals in which a tyre deflection of the envelope prediction is beyond the rim
+    /// strike.
+    pub linear_rim_strikes: Vec<TyreInterval>,
     /// The verdict (see the module docs).
     pub linear_valid: bool,
     /// Why `linear_valid` is false, in words; empty when it is true.
@@ -114,8 +122,69 @@ impl From<&LiftOff> for LiftOffJson {
     }
 }
 
+/// The linear model's own warnings of a car with tyres (empty for a rigid wheel).
+struct TyreWarnings {
+    pulls: Vec<TyreInterval>,
+    rim_strikes: Vec<TyreInterval>,
+    reasons: Vec<String>,
+}
+
+impl TyreWarnings {
+    fn of(linear: &LinearResponse, v: &Vehicle) -> TyreWarnings {
+        let pulls = validity::tyre_pulls(linear);
+        let rim_strikes = validity::rim_strikes(linear, v);
+        let reasons = validity::reasons(&pulls, &rim_strikes, v);
+        TyreWarnings {
+            pulls,
+            rim_strikes,
+            reasons,
+        }
+    }
+}
+
+/// Why the linear model is not valid, in words: the engine's lift-off, the model's own tyre
+/// warnings, the NRMSE and the small-angle limit.
+fn reasons(
+    lift_off: &[LiftOffJson],
+    tyres: &TyreWarnings,
+    nrmse: [f64; 2],
+    max_pitch_rad: f64,
+    options: &CompareOptions,
+) -> Vec<String> {
+    let mut reasons = Vec::new();
+    for l in lift_off {
+        reasons.push(format!(
+            "{} wheel airborne {:.2}–{:.2} s, {:.1} cm",
+            l.wheel,
+            l.start_s,
+            l.end_s,
+            l.max_gap_m * 100.0
+        ));
+    }
+    reasons.extend(tyres.reasons.iter().cloned());
+    for (what, value) in [("heave", nrmse[0]), ("pitch", nrmse[1])] {
+        // NaN (a constant linear response) cannot be judged against a threshold.
+        if value.is_nan() || value > options.nrmse_threshold {
+            reasons.push(format!(
+                "NRMSE of {what} {:.1} % > {:.1} %",
+                value * 100.0,
+                options.nrmse_threshold * 100.0
+            ));
+        }
+    }
+    if max_pitch_rad > options.max_pitch_rad {
+        reasons.push(format!(
+            "pitch {:.1}° > {:.1}° (small-angle limit)",
+            max_pitch_rad.to_degrees(),
+            options.max_pitch_rad.to_degrees()
+        ));
+    }
+    reasons
+}
+
 pub(super) fn metrics(
     from_s: f64,
+    vehicle: &Vehicle,
     engine: &EngineRun,
     linear: &LinearResponse,
     measured: &LinearResponse,
@@ -139,34 +208,14 @@ pub(super) fn metrics(
         0.0
     };
     let lift_off: Vec<LiftOffJson> = engine.lift_off.iter().map(LiftOffJson::from).collect();
-
-    let mut reasons = Vec::new();
-    for l in &lift_off {
-        reasons.push(format!(
-            "{} wheel airborne {:.2}–{:.2} s, {:.1} cm",
-            l.wheel,
-            l.start_s,
-            l.end_s,
-            l.max_gap_m * 100.0
-        ));
-    }
-    for (what, value) in [("heave", nrmse_heave), ("pitch", nrmse_pitch)] {
-        // NaN (a constant linear response) cannot be judged against a threshold.
-        if value.is_nan() || value > options.nrmse_threshold {
-            reasons.push(format!(
-                "NRMSE of {what} {:.1} % > {:.1} %",
-                value * 100.0,
-                options.nrmse_threshold * 100.0
-            ));
-        }
-    }
-    if max_pitch_rad > options.max_pitch_rad {
-        reasons.push(format!(
-            "pitch {:.1}° > {:.1}° (small-angle limit)",
-            max_pitch_rad.to_degrees(),
-            options.max_pitch_rad.to_degrees()
-        ));
-    }
+    let tyres = TyreWarnings::of(linear, vehicle);
+    let reasons = reasons(
+        &lift_off,
+        &tyres,
+        [nrmse_heave, nrmse_pitch],
+        max_pitch_rad,
+        options,
+    );
     Metrics {
         nrmse_heave,
         nrmse_pitch,
@@ -183,6 +232,8 @@ pub(super) fn metrics(
         lift_off,
         max_pitch_deg: max_pitch_rad.to_degrees(),
         small_angle_error,
+        linear_tyre_pulls: tyres.pulls,
+        linear_rim_strikes: tyres.rim_strikes,
         linear_valid: reasons.is_empty(),
         reasons,
     }

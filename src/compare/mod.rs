@@ -94,7 +94,14 @@ pub fn compare_run(
     );
     let linear_measured = simulate(&scene.vehicle, &measured, &scene.initial, dt)?;
     let from_s = engine.rear_input_start_s;
-    let metrics = metrics::metrics(from_s, &engine, &linear, &linear_measured, options);
+    let metrics = metrics::metrics(
+        from_s,
+        &scene.vehicle,
+        &engine,
+        &linear,
+        &linear_measured,
+        options,
+    );
     Ok(Comparison {
         engine,
         envelope_inputs,

@@ -4,15 +4,20 @@
 use super::{drive, ground, suspension, EngineError, Sample};
 use crate::road::Road;
 use crate::scene::{Drive, Scene, WheelShape};
-use crate::vehicle::{AxleId, GRAVITY_M_S2};
+use crate::vehicle::{AxleId, Tyre, GRAVITY_M_S2};
 use rapier3d::prelude::*;
 
-/// One wheel's bodies, joint and constants.
+/// One wheel's bodies, joints and constants. `body` rolls on the road and carries the
+/// collider: the rigid wheel, or the tyre's tread ring of a car with tyres, whose hub rides
+/// on the suspension ([`TyreBodies`]).
 #[derive(Debug, Clone)]
 pub(super) struct Wheel {
     pub(super) body: RigidBodyHandle,
     pub(super) collider: ColliderHandle,
+    /// The suspension joint, chassis to the rigid wheel or to the hub.
     pub(super) joint: ImpulseJointHandle,
+    /// The hub and the tyre joint of a car with tyres.
+    pub(super) tyre: Option<TyreBodies>,
     /// Joint anchor on the chassis (the wheel centre at equilibrium), chassis frame, m.
     pub(super) anchor: Vector,
     pub(super) radius_m: f64,
@@ -20,6 +25,14 @@ pub(super) struct Wheel {
     pub(super) spin_rad: f64,
     /// Last raw spin angle, rad, in (−π, π].
     pub(super) last_raw_spin: f64,
+}
+
+/// A tyre's hub, which rides on the suspension; the tyre joint joins it to the tread ring.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct TyreBodies {
+    pub(super) hub: RigidBodyHandle,
+    /// The hub's height at rest, m: the wheel radius less the static tyre deflection.
+    pub(super) hub_rest_height_m: f64,
 }
 
 /// One car of a world: its bodies, joints, road and last sample.
@@ -76,7 +89,7 @@ impl Car {
             max_drive_torque_nm: e.max_drive_torque_nm,
             drive_gain: drive::drive_gain(
                 e.max_drive_torque_nm,
-                v.rear.wheel_mass_kg,
+                spin_inertia_kg_m2(scene, AxleId::Rear),
                 v.rear.wheel_radius_m,
                 scene.run.timestep_s,
             ),
@@ -100,7 +113,11 @@ impl Car {
         for axle in AxleId::BOTH {
             let w = &mut sample.wheels[axle as usize];
             w.in_contact = true;
-            w.normal_force_n = v.static_load_n(axle) + v.axle(axle).wheel_mass_kg * GRAVITY_M_S2;
+            let rolling_kg = match v.axle(axle).tyre {
+                None => v.axle(axle).wheel_mass_kg,
+                Some(t) => tread_ring_mass_kg(&t),
+            };
+            w.normal_force_n = v.static_tyre_load_n(axle) + rolling_kg * GRAVITY_M_S2;
             w.force_n = v.static_load_n(axle) + v.axle(axle).stiffness_n_per_m * w.deflection_m;
         }
         sample
@@ -163,7 +180,7 @@ fn chassis_body(scene: &Scene, chassis_x0: f64) -> RigidBodyBuilder {
 }
 
 /// Inserts an axle's wheel: its body, its collider in `groups`, and its suspension joint to
-/// `chassis`, in that order.
+/// `chassis`, in that order; with a tyre, the hub first and the tyre joint last.
 fn insert_wheel(
     world: &mut PhysicsWorld,
     scene: &Scene,
@@ -173,25 +190,52 @@ fn insert_wheel(
     groups: InteractionGroups,
 ) -> Wheel {
     let v = &scene.vehicle;
-    let r = v.axle(axle).wheel_radius_m;
-    // Anchor: the wheel centre at equilibrium, in the chassis frame.
-    let anchor = (v.axle_x_m(axle), r - v.cg_height_m);
-    let centre = wheel_centre(scene, chassis_x0, anchor, r);
-    let body = world.insert_body(wheel_body(scene, axle, centre));
+    let a = v.axle(axle);
+    let r = a.wheel_radius_m;
+    // The hub (or the rigid wheel's centre) at rest: the tyre's static deflection below the
+    // tread's centre, which stands a radius above the road.
+    let static_deflection_m = a
+        .tyre
+        .map_or(0.0, |t| v.static_tyre_load_n(axle) / t.stiffness_n_per_m);
+    let hub_height = r - static_deflection_m;
+    // Anchor: the hub at equilibrium, in the chassis frame.
+    let anchor = (v.axle_x_m(axle), hub_height - v.cg_height_m);
+    let hub_start = match axle {
+        AxleId::Front => scene.initial.front_hub_m,
+        AxleId::Rear => scene.initial.rear_hub_m,
+    };
+    let centre = wheel_centre(scene, chassis_x0, anchor, hub_height + hub_start);
+    let hub = a
+        .tyre
+        .map(|t| world.insert_body(hub_body(scene, t.unsprung_mass_kg, centre)));
+    let tread = (centre.0, hub_height + static_deflection_m);
+    let body = world.insert_body(wheel_body(scene, axle, tread));
     let collider = world.colliders.insert_with_parent(
         wheel_collider(scene, r, groups),
         body,
         &mut world.bodies,
     );
     let anchor = Vector::new(anchor.0 as f32, anchor.1 as f32, 0.0);
-    let joint =
-        world
-            .impulse_joints
-            .insert(chassis, body, suspension::joint(scene, axle, anchor), true);
+    let suspended = hub.unwrap_or(body);
+    let joint = world.impulse_joints.insert(
+        chassis,
+        suspended,
+        suspension::joint(scene, axle, anchor),
+        true,
+    );
+    let tyre = hub.zip(a.tyre).map(|(hub, t)| {
+        let tyre = suspension::tyre_joint(scene, &t);
+        world.impulse_joints.insert(hub, body, tyre, true);
+        TyreBodies {
+            hub,
+            hub_rest_height_m: hub_height,
+        }
+    });
     Wheel {
         body,
         collider,
         joint,
+        tyre,
         anchor,
         radius_m: r,
         spin_rad: 0.0,
@@ -199,8 +243,46 @@ fn insert_wheel(
     }
 }
 
-/// Where a wheel of radius `r` starts, m: on the chassis' (possibly pitched) local vertical
-/// through `anchor` (chassis frame), at height r.
+/// Share of a 4-DOF axle's unsprung mass added as the tyre's tread ring, which carries the
+/// collider and rides on the road side of the tyre spring (`docs/models.md`).
+pub(super) const TREAD_RING_SHARE: f64 = 0.1;
+
+/// Share of a 4-DOF axle's unsprung mass that spins (wheel and tyre; upright and brake do
+/// not), taken as a disc for the tread ring's spin inertia.
+pub(super) const SPINNING_SHARE: f64 = 0.6;
+
+/// The tread ring's mass, kg.
+pub(super) fn tread_ring_mass_kg(t: &Tyre) -> f64 {
+    TREAD_RING_SHARE * t.unsprung_mass_kg
+}
+
+/// The spin inertia of an axle's rolling body about its axle, kg·m²: a disc of the rigid
+/// wheel's mass, or of the spinning share of the unsprung mass.
+pub(super) fn spin_inertia_kg_m2(scene: &Scene, axle: AxleId) -> f64 {
+    let a = scene.vehicle.axle(axle);
+    let m = a
+        .tyre
+        .map_or(a.wheel_mass_kg, |t| SPINNING_SHARE * t.unsprung_mass_kg);
+    0.5 * m * a.wheel_radius_m * a.wheel_radius_m
+}
+
+/// A hub of `mass_kg` at `centre` (world x, y), m: it carries the unsprung mass, stays level
+/// (its rotations are locked: the tyre spring stays vertical) and moves at the scene speed.
+fn hub_body(scene: &Scene, mass_kg: f64, centre: (f64, f64)) -> RigidBodyBuilder {
+    RigidBodyBuilder::dynamic()
+        .translation(Vector::new(centre.0 as f32, centre.1 as f32, 0.0))
+        .additional_mass_properties(MassProperties::new(
+            Vector::ZERO,
+            mass_kg as f32,
+            Vector::new(1.0, 1.0, 1.0),
+        ))
+        .enabled_rotations(false, false, false)
+        .linvel(Vector::new(scene.run.speed_m_s() as f32, 0.0, 0.0))
+        .can_sleep(false)
+}
+
+/// Where a wheel (or hub) starts, m: on the chassis' (possibly pitched) local vertical
+/// through `anchor` (chassis frame), at height `r`.
 fn wheel_centre(scene: &Scene, chassis_x0: f64, anchor: (f64, f64), r: f64) -> (f64, f64) {
     let v = &scene.vehicle;
     let init = scene.initial;
@@ -211,13 +293,14 @@ fn wheel_centre(scene: &Scene, chassis_x0: f64, anchor: (f64, f64), r: f64) -> (
     (px - s * lambda, py + c * lambda)
 }
 
-/// An axle's wheel body at `centre` (world x, y), m, rolling at the scene speed; a disc's
-/// spin inertia.
+/// An axle's rolling body (the rigid wheel, or the tread ring) at `centre` (world x, y), m,
+/// rolling at the scene speed.
 fn wheel_body(scene: &Scene, axle: AxleId, centre: (f64, f64)) -> RigidBodyBuilder {
     let a = scene.vehicle.axle(axle);
-    let (r, m) = (a.wheel_radius_m, a.wheel_mass_kg);
+    let r = a.wheel_radius_m;
+    let m = a.tyre.map_or(a.wheel_mass_kg, |t| tread_ring_mass_kg(&t));
     let speed = scene.run.speed_m_s();
-    let spin_inertia = (0.5 * m * r * r) as f32;
+    let spin_inertia = spin_inertia_kg_m2(scene, axle) as f32;
     RigidBodyBuilder::dynamic()
         .translation(Vector::new(centre.0 as f32, centre.1 as f32, 0.0))
         .additional_mass_properties(MassProperties::new(

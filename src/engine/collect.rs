@@ -43,12 +43,23 @@ pub(super) struct Collector {
     all: bool,
 }
 
+/// The smaller of `a` and `b`, the second if the first is NaN (an empty running minimum).
+fn min_of(a: f64, b: f64) -> f64 {
+    if a.is_nan() {
+        b
+    } else {
+        a.min(b)
+    }
+}
+
 impl Collector {
     /// An empty collector for a run of `steps` steps on `road`.
     pub(super) fn new(steps: usize, road: Road, scene: &Scene, columns: Columns) -> Collector {
         let all = columns == Columns::All;
         let col = || Vec::with_capacity(steps + 1);
         let opt = || Vec::with_capacity(if all { steps + 1 } else { 0 });
+        let tyres = scene.vehicle.has_tyres();
+        let tyred = || Vec::with_capacity(if all && tyres { steps + 1 } else { 0 });
         let wheel = || WheelSeries {
             x_m: opt(),
             rise_m: col(),
@@ -56,6 +67,8 @@ impl Collector {
             force_n: opt(),
             contact: opt(),
             normal_force_n: opt(),
+            hub_rise_m: tyred(),
+            tyre_deflection_m: tyred(),
         };
         Collector {
             run: EngineRun {
@@ -67,6 +80,9 @@ impl Collector {
                 wheels: [wheel(), wheel()],
                 forward_speed_m_s: col(),
                 lift_off: Vec::new(),
+                tyres,
+                min_tyre_force_n: [f64::NAN; 2],
+                max_tyre_deflection_m: tyres.then_some([f64::NAN; 2]),
                 steps: 0,
                 step_cost_us: 0.0,
                 climbed: None,
@@ -95,17 +111,30 @@ impl Collector {
             r.pitch_velocity_rad_s.push(s.pitch_velocity_rad_s);
         }
         for (i, axle) in AxleId::BOTH.into_iter().enumerate() {
-            let w = &s.wheels[i];
-            let c = &mut self.run.wheels[i];
-            c.rise_m.push(w.rise_m);
-            if self.all {
-                c.x_m.push(w.x_m);
-                c.deflection_m.push(w.deflection_m);
-                c.force_n.push(w.force_n);
-                c.contact.push(if w.in_contact { 1.0 } else { 0.0 });
-                c.normal_force_n.push(w.normal_force_n);
+            self.keep_wheel(i, &s.wheels[i]);
+            self.follow_contact(axle, s.t_s, &s.wheels[i]);
+        }
+    }
+
+    /// Appends wheel `i`'s values to its columns and running extremes.
+    fn keep_wheel(&mut self, i: usize, w: &WheelSample) {
+        let r = &mut self.run;
+        let c = &mut r.wheels[i];
+        c.rise_m.push(w.rise_m);
+        if self.all {
+            c.x_m.push(w.x_m);
+            c.deflection_m.push(w.deflection_m);
+            c.force_n.push(w.force_n);
+            c.contact.push(if w.in_contact { 1.0 } else { 0.0 });
+            c.normal_force_n.push(w.normal_force_n);
+            if r.tyres {
+                c.hub_rise_m.push(w.hub_rise_m);
+                c.tyre_deflection_m.push(w.tyre_deflection_m);
             }
-            self.follow_contact(axle, s.t_s, w);
+        }
+        r.min_tyre_force_n[i] = min_of(r.min_tyre_force_n[i], w.normal_force_n);
+        if let Some(d) = r.max_tyre_deflection_m.as_mut() {
+            d[i] = -min_of(-d[i], -w.tyre_deflection_m);
         }
     }
 

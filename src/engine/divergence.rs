@@ -31,7 +31,10 @@ impl Car {
             ("front wheel", self.wheels[0].body),
             ("rear wheel", self.wheels[1].body),
         ];
-        for (name, h) in bodies {
+        let hubs = [("front hub", 0), ("rear hub", 1)]
+            .into_iter()
+            .filter_map(|(name, i)| self.wheels[i].tyre.map(|t| (name, t.hub)));
+        for (name, h) in bodies.into_iter().chain(hubs) {
             let b = &world.bodies[h];
             let p = b.translation();
             let vel = b.linvel();

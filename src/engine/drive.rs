@@ -17,12 +17,11 @@ const DRIVE_FULL_TORQUE_ERROR_M_S: f64 = 0.5;
 /// `docs/models.md`).
 pub(super) fn drive_gain(
     max_torque_nm: f64,
-    wheel_mass_kg: f64,
+    spin_inertia_kg_m2: f64,
     wheel_radius_m: f64,
     dt_s: f64,
 ) -> f64 {
-    let spin_inertia = 0.5 * wheel_mass_kg * wheel_radius_m * wheel_radius_m;
-    let stable = 0.5 * spin_inertia / (wheel_radius_m * dt_s);
+    let stable = 0.5 * spin_inertia_kg_m2 / (wheel_radius_m * dt_s);
     (max_torque_nm / DRIVE_FULL_TORQUE_ERROR_M_S).min(stable)
 }
 

@@ -34,7 +34,8 @@ impl Car {
         for (i, w) in self.wheels.iter_mut().enumerate() {
             let wb = &world.bodies[w.body];
             let p = wb.translation();
-            let rel = c_rot.inverse() * (p - c_pos) - w.anchor;
+            let hub = w.tyre.map_or(p, |t| world.bodies[t.hub].translation());
+            let rel = c_rot.inverse() * (hub - c_pos) - w.anchor;
             let raw = angle_z(wb.rotation());
             w.spin_rad += wrap_pi(raw - w.last_raw_spin);
             w.last_raw_spin = raw;
@@ -51,6 +52,10 @@ impl Car {
                 y_m: p.y as f64,
                 spin_rad: w.spin_rad,
                 rise_m: p.y as f64 - w.radius_m,
+                hub_rise_m: w.tyre.map_or(p.y as f64 - w.radius_m, |t| {
+                    hub.y as f64 - t.hub_rest_height_m
+                }),
+                tyre_deflection_m: w.tyre.map_or(0.0, |_| (p.y - hub.y) as f64),
                 deflection_m: rel.y as f64,
                 force_n: motor_impulse / self.substep_s,
                 in_contact: impulse > 0.0,

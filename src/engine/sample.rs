@@ -6,17 +6,26 @@ use crate::output::Table;
 use crate::series::{peak_signed, settle_time_s};
 use crate::vehicle::AxleId;
 
-/// One wheel's state at a sample.
+/// One wheel's state at a sample. The "wheel" is the body that rolls on the road: the
+/// paper's rigid wheel, or the tyre's tread ring of a car with tyres, whose hub rides on the
+/// suspension.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct WheelSample {
-    /// Wheel-centre world x, m.
+    /// Wheel (tread) centre world x, m.
     pub x_m: f64,
-    /// Wheel-centre world y (height above the flat ground), m.
+    /// Wheel (tread) centre world y (height above the flat ground), m.
     pub y_m: f64,
     /// Spin angle about +z since t = 0, rad (negative when rolling forward), unwrapped.
     pub spin_rad: f64,
-    /// Wheel-centre rise from rest, m: `y_m` minus the wheel radius.
+    /// Wheel (tread) centre rise from rest, m: `y_m` minus the wheel radius. It follows the
+    /// road while the tyre touches it: the road input the linear model sees.
     pub rise_m: f64,
+    /// Hub (wheel-centre) rise from its rest height, m; the same as `rise_m` for a rigid
+    /// wheel.
+    pub hub_rise_m: f64,
+    /// Tyre deflection, m, positive compressed: the tread ring's height over the hub (0 for
+    /// a rigid wheel). The static load's deflection at rest.
+    pub tyre_deflection_m: f64,
     /// Suspension deflection from static equilibrium along the chassis' local y, m,
     /// positive in compression (wheel toward the body).
     pub deflection_m: f64,
@@ -26,7 +35,8 @@ pub struct WheelSample {
     pub force_n: f64,
     /// Whether the wheel touches anything: a contact impulse > 0 in the last step.
     pub in_contact: bool,
-    /// Normal contact force on the wheel, N: the step's normal impulses over the step.
+    /// Normal contact force on the wheel, N: the step's normal impulses over the step. The
+    /// tyre's force on the road; it can only push.
     pub normal_force_n: f64,
 }
 
@@ -90,8 +100,12 @@ pub struct WheelSeries {
     pub force_n: Vec<f64>,
     /// Contact (1) or not (0).
     pub contact: Vec<f64>,
-    /// Normal contact force, N.
+    /// Normal contact force, N: the tyre's force on the road.
     pub normal_force_n: Vec<f64>,
+    /// Hub rise from rest, m (a car with tyres; empty otherwise).
+    pub hub_rise_m: Vec<f64>,
+    /// Tyre deflection, m, positive compressed (a car with tyres; empty otherwise).
+    pub tyre_deflection_m: Vec<f64>,
 }
 
 /// A whole engine run. Sample k is at t = k × timestep for k = 0..=steps (the initial state
@@ -114,6 +128,13 @@ pub struct EngineRun {
     pub forward_speed_m_s: Vec<f64>,
     /// Lift-off intervals, in time order per wheel, front first.
     pub lift_off: Vec<LiftOff>,
+    /// Whether the car has tyres (hubs on tread rings), and so tyre columns.
+    pub tyres: bool,
+    /// The smallest tyre force on the road over the run, front and rear, N (the normal
+    /// contact force, whatever columns are kept).
+    pub min_tyre_force_n: [f64; 2],
+    /// The largest tyre deflection over the run, front and rear, m; `None` without tyres.
+    pub max_tyre_deflection_m: Option<[f64; 2]>,
     /// Steps taken.
     pub steps: usize,
     /// Wall time of the stepping loop per step, µs.
@@ -178,6 +199,13 @@ impl EngineRun {
             t.push(format!("{n}_deflection_m"), w.deflection_m.clone());
             t.push(format!("{n}_force_n"), w.force_n.clone());
             t.push(format!("{n}_contact"), w.contact.clone());
+            if self.tyres {
+                t.push(format!("{n}_hub_rise_m"), w.hub_rise_m.clone());
+                t.push(
+                    format!("{n}_tyre_deflection_m"),
+                    w.tyre_deflection_m.clone(),
+                );
+            }
             t.push(format!("{n}_normal_force_n"), w.normal_force_n.clone());
         }
         t.push("forward_speed_m_s", self.forward_speed_m_s.clone());

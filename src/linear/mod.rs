@@ -6,7 +6,8 @@
 //!   bounce/pitch/wheel-hop classification, damped modes from the state matrix;
 //! - [`discrete`]: the exact discretization (matrix exponential) and its recurrence;
 //! - [`response`]: the time response to road inputs ([`inputs`]) and its outputs;
-//! - [`frf`]: frequency response with the wheelbase delay.
+//! - [`frf`]: frequency response with the wheelbase delay;
+//! - [`validity`]: where the model with tyres predicts its own invalidity.
 
 mod dims;
 pub mod discrete;
@@ -16,6 +17,7 @@ pub mod model;
 pub mod modes;
 pub mod response;
 mod tyred;
+pub mod validity;
 
 pub use discrete::{Discretization, Discretization4};
 pub use model::{Matrices, Matrices4};

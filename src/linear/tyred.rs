@@ -50,7 +50,12 @@ pub(super) fn simulate(
 ) {
     let (uf, ur) = (&inputs.front_m, &inputs.rear_m);
     let z0 = d.initial_state(
-        [initial.heave_m, initial.pitch_rad, 0.0, 0.0],
+        [
+            initial.heave_m,
+            initial.pitch_rad,
+            initial.front_hub_m,
+            initial.rear_hub_m,
+        ],
         [
             initial.heave_velocity_m_s,
             initial.pitch_velocity_rad_s,

@@ -35,6 +35,11 @@ pub struct InitialState {
     pub heave_velocity_m_s: f64,
     /// Pitch rate, rad/s. Default 0.
     pub pitch_velocity_rad_s: f64,
+    /// Front hub (wheel-centre) displacement from equilibrium, m, positive up; a car with
+    /// tyres only. Default 0.
+    pub front_hub_m: f64,
+    /// Rear hub displacement from equilibrium, m, positive up. Default 0.
+    pub rear_hub_m: f64,
 }
 
 impl InitialState {

@@ -113,6 +113,10 @@ pub struct InitialSpec {
     pub heave_velocity_m_s: Option<f64>,
     /// Pitch rate, rad/s. Default 0.
     pub pitch_velocity_rad_s: Option<f64>,
+    /// Front hub displacement from equilibrium, m, positive up (a car with tyres). Default 0.
+    pub front_hub_m: Option<f64>,
+    /// Rear hub displacement from equilibrium, m, positive up (a car with tyres). Default 0.
+    pub rear_hub_m: Option<f64>,
 }
 
 /// One `[[obstacle]]`: every key any kind may take; stage two checks which apply to `kind`.

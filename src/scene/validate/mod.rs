@@ -13,7 +13,7 @@ pub(super) use obstacle::obstacle;
 use super::spec::{InitialSpec, RunSpec, SceneSpec};
 use super::{InitialState, Run, Scene, SceneError};
 use crate::road::profile::{MeasuredProfile, ProfileError};
-use crate::vehicle::Vehicle;
+use crate::vehicle::{AxleId, Vehicle};
 use bounds::{check, check_opt, Bound};
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -39,6 +39,18 @@ pub(crate) fn validate(
     let vehicle = vehicle(spec)?;
     let run = run(&spec.run)?;
     let initial = initial(spec.initial.as_ref())?;
+    if !vehicle.has_tyres() && (initial.front_hub_m != 0.0 || initial.rear_hub_m != 0.0) {
+        let key = if initial.front_hub_m != 0.0 {
+            "front_hub_m"
+        } else {
+            "rear_hub_m"
+        };
+        return Err(SceneError::OutOfRange {
+            key: format!("initial.{key}"),
+            value: initial.front_hub_m + initial.rear_hub_m,
+            allowed: "0 for the paper's rigid wheel: a hub displacement needs a car with tyres (`unsprung_mass_kg` and `tyre_stiffness_n_per_m`)".into(),
+        });
+    }
     let obstacles = spec
         .obstacle
         .iter()
@@ -77,19 +89,27 @@ fn vehicle(spec: &SceneSpec) -> Result<Vehicle, SceneError> {
             why: format!("has no tyre keys while [vehicle.{with}] has: a 4-DOF car needs `unsprung_mass_kg` and `tyre_stiffness_n_per_m` on both axles"),
         });
     }
-    Ok(Vehicle {
+    let mut vehicle = Vehicle {
         mass_kg,
         pitch_inertia_kg_m2,
-        cg_height_m: check_opt(
-            "vehicle.cg_height_m",
-            v.cg_height_m,
-            Bound::Positive,
-            front.wheel_radius_m,
-        )?,
+        cg_height_m: front.wheel_radius_m,
         seat_x_m: check_opt("vehicle.seat_x_m", v.seat_x_m, Bound::Any, 0.0)?,
         front,
         rear,
-    })
+    };
+    // By default the front hub is at CG height at rest: its wheel radius less, with a tyre,
+    // the tyre's static deflection.
+    let hub_height_m = front.wheel_radius_m
+        - front.tyre.map_or(0.0, |t| {
+            vehicle.static_tyre_load_n(AxleId::Front) / t.stiffness_n_per_m
+        });
+    vehicle.cg_height_m = check_opt(
+        "vehicle.cg_height_m",
+        v.cg_height_m,
+        Bound::Positive,
+        hub_height_m,
+    )?;
+    Ok(vehicle)
 }
 
 pub(super) fn run(r: &RunSpec) -> Result<Run, SceneError> {
@@ -125,5 +145,7 @@ fn initial(raw: Option<&InitialSpec>) -> Result<InitialState, SceneError> {
         pitch_rad: any("initial.pitch_rad", i.pitch_rad)?,
         heave_velocity_m_s: any("initial.heave_velocity_m_s", i.heave_velocity_m_s)?,
         pitch_velocity_rad_s: any("initial.pitch_velocity_rad_s", i.pitch_velocity_rad_s)?,
+        front_hub_m: any("initial.front_hub_m", i.front_hub_m)?,
+        rear_hub_m: any("initial.rear_hub_m", i.rear_hub_m)?,
     })
 }
