@@ -31,6 +31,8 @@ pub(super) struct Wheel {
 #[derive(Debug, Clone, Copy)]
 pub(super) struct TyreBodies {
     pub(super) hub: RigidBodyHandle,
+    /// The tyre joint, hub to tread ring.
+    pub(super) joint: ImpulseJointHandle,
     /// The hub's height at rest, m: the wheel radius less the static tyre deflection.
     pub(super) hub_rest_height_m: f64,
 }
@@ -119,6 +121,10 @@ impl Car {
             };
             w.normal_force_n = v.static_tyre_load_n(axle) + rolling_kg * GRAVITY_M_S2;
             w.force_n = v.static_load_n(axle) + v.axle(axle).stiffness_n_per_m * w.deflection_m;
+            w.tyre_force_n = match v.axle(axle).tyre {
+                None => w.normal_force_n,
+                Some(t) => t.stiffness_n_per_m * w.tyre_deflection_m,
+            };
         }
         sample
     }
@@ -223,13 +229,12 @@ fn insert_wheel(
         suspension::joint(scene, axle, anchor),
         true,
     );
-    let tyre = hub.zip(a.tyre).map(|(hub, t)| {
-        let tyre = suspension::tyre_joint(scene, &t);
-        world.impulse_joints.insert(hub, body, tyre, true);
-        TyreBodies {
-            hub,
-            hub_rest_height_m: hub_height,
-        }
+    let tyre = hub.zip(a.tyre).map(|(hub, t)| TyreBodies {
+        hub,
+        joint: world
+            .impulse_joints
+            .insert(hub, body, suspension::tyre_joint(scene, &t), true),
+        hub_rest_height_m: hub_height,
     });
     Wheel {
         body,

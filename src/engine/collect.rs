@@ -69,6 +69,7 @@ impl Collector {
             normal_force_n: opt(),
             hub_rise_m: tyred(),
             tyre_deflection_m: tyred(),
+            tyre_force_n: tyred(),
         };
         Collector {
             run: EngineRun {
@@ -130,6 +131,7 @@ impl Collector {
             if r.tyres {
                 c.hub_rise_m.push(w.hub_rise_m);
                 c.tyre_deflection_m.push(w.tyre_deflection_m);
+                c.tyre_force_n.push(w.tyre_force_n);
             }
         }
         r.min_tyre_force_n[i] = min_of(r.min_tyre_force_n[i], w.normal_force_n);

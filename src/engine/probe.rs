@@ -39,9 +39,11 @@ impl Car {
             let raw = angle_z(wb.rotation());
             w.spin_rad += wrap_pi(raw - w.last_raw_spin);
             w.last_raw_spin = raw;
-            let motor_impulse = world.impulse_joints.get(w.joint).map_or(0.0, |j| {
-                j.data.motors[JointAxis::LinY as usize].impulse as f64
-            });
+            let motor = |joint| {
+                world.impulse_joints.get(joint).map_or(0.0, |j| {
+                    j.data.motors[JointAxis::LinY as usize].impulse as f64
+                }) / self.substep_s
+            };
             let impulse: f64 = world
                 .narrow_phase
                 .contact_pairs_with(w.collider)
@@ -57,9 +59,10 @@ impl Car {
                 }),
                 tyre_deflection_m: w.tyre.map_or(0.0, |_| (p.y - hub.y) as f64),
                 deflection_m: rel.y as f64,
-                force_n: motor_impulse / self.substep_s,
+                force_n: motor(w.joint),
                 in_contact: impulse > 0.0,
                 normal_force_n: impulse / dt_s,
+                tyre_force_n: w.tyre.map_or(impulse / dt_s, |t| motor(t.joint)),
             };
         }
         Sample {

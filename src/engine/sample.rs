@@ -38,6 +38,11 @@ pub struct WheelSample {
     /// Normal contact force on the wheel, N: the step's normal impulses over the step. The
     /// tyre's force on the road; it can only push.
     pub normal_force_n: f64,
+    /// The tyre's spring-damper force on the hub, N, positive pushing it up (from the tyre
+    /// motor's impulse over the substep): the linear model's tyre force. The road's force
+    /// (`normal_force_n`) adds the tread ring's weight and inertia. For a rigid wheel, the
+    /// normal force.
+    pub tyre_force_n: f64,
 }
 
 /// The state of the car at one sample time. Index 0 of `wheels` is the front, 1 the rear.
@@ -106,6 +111,8 @@ pub struct WheelSeries {
     pub hub_rise_m: Vec<f64>,
     /// Tyre deflection, m, positive compressed (a car with tyres; empty otherwise).
     pub tyre_deflection_m: Vec<f64>,
+    /// The tyre's spring-damper force on the hub, N (a car with tyres; empty otherwise).
+    pub tyre_force_n: Vec<f64>,
 }
 
 /// A whole engine run. Sample k is at t = k × timestep for k = 0..=steps (the initial state
@@ -130,8 +137,8 @@ pub struct EngineRun {
     pub lift_off: Vec<LiftOff>,
     /// Whether the car has tyres (hubs on tread rings), and so tyre columns.
     pub tyres: bool,
-    /// The smallest tyre force on the road over the run, front and rear, N (the normal
-    /// contact force, whatever columns are kept).
+    /// The smallest force of each tyre on the road over the run, front and rear, N: the
+    /// normal contact force, which cannot go below 0 (kept whatever columns are kept).
     pub min_tyre_force_n: [f64; 2],
     /// The largest tyre deflection over the run, front and rear, m; `None` without tyres.
     pub max_tyre_deflection_m: Option<[f64; 2]>,
