@@ -1,18 +1,13 @@
 //! `halfcar modes` end to end, and every shipped scene loads.
 
-use std::process::Command;
+mod common;
 
-fn halfcar(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_halfcar"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
+use common::{halfcar, json, keys, ok, scene_arg, scenes_dir};
 
 #[test]
 fn every_scene_in_scenes_loads() {
     let mut n = 0;
-    for entry in std::fs::read_dir("scenes").unwrap() {
+    for entry in std::fs::read_dir(scenes_dir()).unwrap() {
         let path = entry.unwrap().path();
         if path.extension().is_some_and(|e| e == "toml") {
             halfcar::Scene::load(&path).unwrap_or_else(|e| panic!("{e}"));
@@ -22,25 +17,20 @@ fn every_scene_in_scenes_loads() {
     assert!(n >= 2, "found {n} scenes");
 }
 
-/// The JSON interface: keys in the order the issue specifies, the paper's numbers.
+/// The JSON interface: keys first and in the order docs/json.md gives them, and the paper's
+/// numbers.
 #[test]
 fn modes_json_keys_and_values() {
-    let out = halfcar(&["modes", "scenes/baja-paper.toml", "--json"]);
-    assert_eq!(out.status.code(), Some(0));
-    let text = String::from_utf8(out.stdout).unwrap();
-    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
-    let top: Vec<&str> = v.as_object().unwrap().keys().map(|k| k.as_str()).collect();
-    assert_eq!(&top[..3], ["modes", "axles", "criteria"]);
+    let v = json(&halfcar(&[
+        "modes",
+        &scene_arg("baja-paper.toml"),
+        "--json",
+    ]));
+    assert_eq!(&keys(&v)[..3], ["modes", "axles", "criteria"]);
     let modes = v["modes"].as_array().unwrap();
     assert_eq!(modes.len(), 2);
-    let keys: Vec<&str> = modes[0]
-        .as_object()
-        .unwrap()
-        .keys()
-        .map(|k| k.as_str())
-        .collect();
     assert_eq!(
-        &keys[..6],
+        &keys(&modes[0])[..6],
         [
             "kind",
             "frequency_hz",
@@ -67,9 +57,8 @@ fn modes_json_keys_and_values() {
     let front = v["axles"]["front"]["static_load_n"].as_f64().unwrap();
     assert!((front - 103.5 * 9.81 * 0.630 / 1.338).abs() < 1e-9);
     for c in v["criteria"].as_array().unwrap() {
-        let keys: Vec<&str> = c.as_object().unwrap().keys().map(|k| k.as_str()).collect();
         assert_eq!(
-            &keys[..6],
+            &keys(c)[..6],
             ["name", "value", "min", "max", "pass", "source"]
         );
     }
@@ -85,9 +74,7 @@ fn modes_json_keys_and_values() {
 
 #[test]
 fn modes_table_and_usage_errors() {
-    let out = halfcar(&["modes", "scenes/baja-paper.toml"]);
-    assert_eq!(out.status.code(), Some(0));
-    let text = String::from_utf8(out.stdout).unwrap();
+    let text = ok(&halfcar(&["modes", &scene_arg("baja-paper.toml")]));
     assert!(text.contains("pitch") && text.contains("2.023") && text.contains("behind"));
     assert_eq!(
         halfcar(&["modes"]).status.code(),

@@ -1,29 +1,26 @@
-//! Engine vs linear model: the cross-check tests of the compare issue, through the library
-//! and through the real CLI.
+//! Engine vs linear model, scene by scene, through the library and through the real CLI.
 //!
-//! The tolerances are the issue's acceptance limits (1 % free vibration, 3 % gentle bump);
-//! the measured values (README, `halfcar compare … --json`) sit well inside them: 0.07 % /
-//! 0.02 % free vibration, 0.18 % / 0.06 % on the gentle bump.
+//! The NRMSE bounds (1 % free vibration, 3 % gentle bump) are well under the verdict's 5 % and
+//! an order of magnitude over what `halfcar compare SCENE --json` reports for these scenes
+//! (docs/verdict.md: 0.08 % / 0.02 % free vibration, 0.18 % / 0.06 % on the gentle bump).
 
+mod common;
+
+use common::{
+    files_in, halfcar, json, keys, ok, parse_csv, scene_arg, scene_path, scene_text, stderr,
+};
 use halfcar::compare::{compare, CompareOptions};
 use halfcar::series::nrmse;
 use halfcar::Scene;
-use std::process::Command;
 
+/// A shipped scene by its name, `scenes/NAME.toml`.
 fn scene(name: &str) -> Scene {
-    Scene::load(format!("{}/scenes/{name}.toml", env!("CARGO_MANIFEST_DIR"))).unwrap()
-}
-
-fn halfcar(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_halfcar"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
+    Scene::load(scene_path(&format!("{name}.toml"))).unwrap()
 }
 
 /// Free vibration on a flat road, wheel centres at CG height: the engine is the linear
-/// model's exact system (DESIGN.md measured ~0.1 %), so 1 % NRMSE leaves room for the contact
-/// softness and the motor's discretization, and nothing else.
+/// model's exact system (docs/verdict.md: 0.08 % / 0.02 % NRMSE), so 1 % NRMSE leaves room
+/// for the contact softness and the motor's discretization, and nothing else.
 #[test]
 fn free_vibration_agrees() {
     let c = compare(&scene("free-vibration"), &CompareOptions::default()).unwrap();
@@ -61,8 +58,8 @@ fn gentle_bump_agrees_and_measured_paths_are_tighter() {
 }
 
 /// The paper's 40 cm log at 20 km/h: both wheels leave the ground, the engine's heave peak
-/// is several times the linear one (DESIGN.md: the car is thrown 0.7–1 m; the linear
-/// envelope prediction peaks near 0.22 m), and the verdict is false with reasons.
+/// is several times the linear one (docs/verdict.md: the car is thrown 1.09 m; the linear
+/// envelope prediction peaks at 22 cm), and the verdict is false with reasons.
 #[test]
 fn log_at_20_kmh_is_outside_the_linear_model() {
     let c = compare(&scene("baja-log"), &CompareOptions::default()).unwrap();
@@ -92,15 +89,11 @@ fn log_at_20_kmh_is_outside_the_linear_model() {
 /// Over the gentle bump, faster means harsher: the envelope's rate grows with speed and the
 /// wheel cannot follow the crest once the road drops faster than the unloaded wheel can
 /// fall. The error must grow with speed and lift-off, once it starts, must persist at every
-/// higher speed. A trend, not one number: DESIGN.md expects lift-off by 20 km/h (measured
-/// here: none up to 15 km/h, 11 mm at 20 km/h, 26 mm at 30 km/h).
+/// higher speed. A trend, not one number: docs/verdict.md gives lift-off by 20 km/h (the
+/// test prints none up to 15 km/h, 11 mm at 20 km/h, 26 mm at 30 km/h).
 #[test]
 fn error_grows_with_speed_and_lift_off_starts() {
-    let base = std::fs::read_to_string(format!(
-        "{}/scenes/gentle-bump.toml",
-        env!("CARGO_MANIFEST_DIR")
-    ))
-    .unwrap();
+    let base = scene_text("gentle-bump.toml");
     let speeds = [5.0, 10.0, 15.0, 20.0, 25.0, 30.0];
     let mut rows = Vec::new();
     for v in speeds {
@@ -143,18 +136,14 @@ fn error_grows_with_speed_and_lift_off_starts() {
     );
     assert!(onset > 0, "no lift-off at walking pace: {rows:?}");
     eprintln!("lift-off begins at {} km/h", rows[onset].0);
-    assert!(rows[onset].0 <= 20.0, "DESIGN.md: lifts by 20 km/h");
+    assert!(rows[onset].0 <= 20.0, "docs/verdict.md: lifts by 20 km/h");
 }
 
 /// Halving the step changes the engine's result by much less than the comparison's
 /// tolerance (3 % for the bump): the engine is converged at the default 1 ms.
 #[test]
 fn engine_is_converged_in_the_step() {
-    let base = std::fs::read_to_string(format!(
-        "{}/scenes/gentle-bump.toml",
-        env!("CARGO_MANIFEST_DIR")
-    ))
-    .unwrap();
+    let base = scene_text("gentle-bump.toml");
     let half = base.replace("timestep_s = 0.001", "timestep_s = 0.0005");
     assert_ne!(half, base);
     let p = std::path::Path::new("gentle-bump.toml");
@@ -177,25 +166,17 @@ fn cli_json_plot_and_csv() {
     let png = dir.path().join("bump.png");
     let svg = dir.path().join("bump.svg");
     let csv = dir.path().join("bump.csv");
-    let out = halfcar(&[
+    let v = json(&halfcar(&[
         "compare",
-        "scenes/gentle-bump.toml",
+        &scene_arg("gentle-bump.toml"),
         "--json",
         "--plot",
         png.to_str().unwrap(),
         "--csv",
         csv.to_str().unwrap(),
-    ]);
+    ]));
     assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    let keys: Vec<&str> = v.as_object().unwrap().keys().map(|k| k.as_str()).collect();
-    assert_eq!(
-        &keys[..7],
+        &keys(&v)[..7],
         [
             "nrmse_heave",
             "nrmse_pitch",
@@ -217,18 +198,16 @@ fn cli_json_plot_and_csv() {
     assert!(first.starts_with("t_s,engine_heave_m,linear_heave_m,linear_measured_heave_m"));
     assert_eq!(header.lines().count(), 3002, "header + 3001 samples");
 
-    let out = halfcar(&[
+    let text = ok(&halfcar(&[
         "compare",
-        "scenes/free-vibration.toml",
+        &scene_arg("free-vibration.toml"),
         "--plot",
         svg.to_str().unwrap(),
-    ]);
-    assert_eq!(out.status.code(), Some(0));
+    ]));
     assert!(std::fs::read_to_string(&svg).unwrap().contains("<svg"));
-    assert!(String::from_utf8_lossy(&out.stdout).contains("linear model valid: yes"));
+    assert!(text.contains("linear model valid: yes"));
 
-    let log = halfcar(&["compare", "scenes/baja-log.toml"]);
-    let text = String::from_utf8_lossy(&log.stdout);
+    let text = ok(&halfcar(&["compare", &scene_arg("baja-log.toml")]));
     assert!(
         text.contains("linear model valid: no") && text.contains("airborne"),
         "{text}"
@@ -239,34 +218,30 @@ fn cli_json_plot_and_csv() {
 fn cli_bad_input_exits_2_and_writes_nothing() {
     let dir = tempfile::tempdir().unwrap();
     let bad = dir.path().join("plot.jpg");
-    let out = halfcar(&[
-        "compare",
-        "scenes/gentle-bump.toml",
-        "--plot",
-        bad.to_str().unwrap(),
-    ]);
+    let bump = scene_arg("gentle-bump.toml");
+    let out = halfcar(&["compare", &bump, "--plot", bad.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains(".png or .svg"));
-    let out = halfcar(&["compare", "scenes/gentle-bump.toml", "--max-pitch-deg=-3"]);
+    assert!(stderr(&out).contains(".png or .svg"));
+    let out = halfcar(&["compare", &bump, "--max-pitch-deg=-3"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--max-pitch-deg"));
+    assert!(stderr(&out).contains("--max-pitch-deg"));
     let out = halfcar(&["compare", "no-such.toml", "--json"]);
     assert_eq!(out.status.code(), Some(2));
-    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
+    assert!(files_in(dir.path()).is_empty());
 }
 
-/// A verdict threshold on the command line changes the verdict: the pothole misses 5 % in
-/// heave only just, and its lift-off is what makes it invalid either way.
+/// A verdict threshold on the command line changes the verdict: the gentle bump, valid at
+/// the default 5 %, fails a 0.01 % NRMSE threshold, and NRMSE is the reason given.
 #[test]
 fn threshold_flag_changes_the_reasons() {
     let strict = halfcar(&[
         "compare",
-        "scenes/gentle-bump.toml",
+        &scene_arg("gentle-bump.toml"),
         "--json",
         "--nrmse-threshold-percent",
         "0.01",
     ]);
-    let v: serde_json::Value = serde_json::from_slice(&strict.stdout).unwrap();
+    let v = json(&strict);
     assert_eq!(v["linear_valid"], false);
     assert!(v["reasons"][0].as_str().unwrap().contains("NRMSE"));
 }
@@ -278,29 +253,18 @@ fn cli_compare_record_has_the_linear_prediction() {
     let dir = tempfile::tempdir().unwrap();
     let mcap_path = dir.path().join("bump.mcap");
     let csv = dir.path().join("bump.csv");
-    let out = halfcar(&[
+    ok(&halfcar(&[
         "compare",
-        "scenes/gentle-bump.toml",
+        &scene_arg("gentle-bump.toml"),
         "--record",
         mcap_path.to_str().unwrap(),
         "--record-hz",
         "50",
         "--csv",
         csv.to_str().unwrap(),
-    ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ]));
     let bytes = std::fs::read(&mcap_path).unwrap();
-    let table = std::fs::read_to_string(&csv).unwrap();
-    let rows: Vec<Vec<f64>> = table
-        .lines()
-        .skip(1)
-        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
-        .collect();
+    let (_, rows) = parse_csv(&std::fs::read_to_string(&csv).unwrap());
     let mut signals = 0;
     for m in mcap::MessageStream::new(&bytes).unwrap() {
         let m = m.unwrap();

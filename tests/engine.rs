@@ -3,6 +3,10 @@
 //!
 //! Every tolerance states where its reference comes from and what error budget it allows.
 
+#[macro_use]
+mod common;
+
+use common::{rel, scene_path};
 use halfcar::engine::{self, EngineError, EngineRun, Simulation};
 use halfcar::linear::{modes, Matrices};
 use halfcar::scene::spec::{ObstacleSpec, RunSpec};
@@ -12,39 +16,27 @@ use halfcar::Scene;
 use nalgebra::Vector4;
 use std::path::Path;
 
-/// The paper's car (Table 1), as in scenes/baja-paper.toml; `{front_c}` and `{rear_c}` are the
-/// damping lines, `{extra}` goes into [vehicle].
-const CAR: &str = r#"
-[vehicle]
-mass_kg = 103.5
-pitch_inertia_kg_m2 = 64.35
-{extra}
-[vehicle.front]
-cg_distance_m = 0.708
-stiffness_n_per_m = 9859.46
-{front_c}
-[vehicle.rear]
-cg_distance_m = 0.630
-stiffness_n_per_m = 18402.70
-{rear_c}
-"#;
+/// The paper's car (Table 1, ζ = 0.4 on both axles).
+const PAPER_CAR: &str = paper_car!("test", "");
 
-const DAMPED: (&str, &str) = ("damping_ratio = 0.4", "damping_ratio = 0.4");
-const UNDAMPED: (&str, &str) = ("damping_ns_per_m = 0.0", "damping_ns_per_m = 0.0");
+/// The damping line of both axles: the paper's, or none at all.
+const DAMPED: &str = "damping_ratio = 0.4";
+const UNDAMPED: &str = "damping_ns_per_m = 0.0";
 
-fn scene(damping: (&str, &str), extra_vehicle: &str, rest: &str) -> Scene {
-    let text = format!(
-        "name = \"test\"\n{}\n{}",
-        CAR.replace("{front_c}", damping.0)
-            .replace("{rear_c}", damping.1)
-            .replace("{extra}", extra_vehicle),
-        rest
-    );
+/// The paper's car with `damping` on both axles and `extra_vehicle` in `[vehicle]`, followed
+/// by `rest` (`[run]`, obstacles, `[engine]`).
+fn scene(damping: &str, extra_vehicle: &str, rest: &str) -> Scene {
+    let vehicle = "pitch_inertia_kg_m2 = 64.35\n";
+    assert!(PAPER_CAR.contains(vehicle) && PAPER_CAR.contains(DAMPED));
+    let text = PAPER_CAR
+        .replacen(vehicle, &format!("{vehicle}{extra_vehicle}\n"), 1)
+        .replace(DAMPED, damping)
+        + rest;
     Scene::from_toml_str(&text, Path::new("test.toml")).expect("test scene is valid")
 }
 
 /// Free vibration on a flat road at rest speed: the kick of `[initial]`.
-fn free_scene(damping: (&str, &str), extra_vehicle: &str, duration_s: f64, engine: &str) -> Scene {
+fn free_scene(damping: &str, extra_vehicle: &str, duration_s: f64, engine: &str) -> Scene {
     scene(
         damping,
         extra_vehicle,
@@ -183,7 +175,6 @@ fn static_equilibrium_matches_axle_loads() {
     let v = s.vehicle();
     let run = engine::run(&s).unwrap();
     let last = run.steps;
-    let rel = |got: f64, want: f64| ((got - want) / want).abs();
     let cg_y = v.cg_height_m + run.heave_m[last];
     assert!(rel(cg_y, v.cg_height_m) < 1e-3, "CG at {cg_y} m");
     for axle in AxleId::BOTH {
@@ -367,7 +358,7 @@ fn log_scene(speed_kmh: f64, duration_s: f64, engine: &str) -> Scene {
 /// gap over 0.2 m, and the CG rises over 0.3 m.
 #[test]
 fn log_at_20_kmh_throws_the_car() {
-    let s = Scene::load(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/baja-log.toml")).unwrap();
+    let s = Scene::load(scene_path("baja-log.toml")).unwrap();
     let run = engine::run(&s).unwrap();
     eprintln!(
         "log: peak heave {:.3} m, peak pitch {:.3} rad",

@@ -1,50 +1,15 @@
 //! `halfcar run` through the real binary: the --json keys, the CSV, and the exit codes.
 
-#[macro_use]
 mod common;
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn halfcar(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_halfcar"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn scene_path(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("scenes")
-        .join(name)
-}
-
-const SHORT_LOG: &str = paper_car!(
-    "short log run",
-    r#"[run]
-speed_kmh = 20.0
-duration_s = 1.0
-timestep_s = 0.001
-[[obstacle]]
-kind = "log"
-at_m = 1.0
-diameter_m = 0.4
-"#
-);
+use common::{
+    diverging_log, files_in, halfcar, json, keys, ok, scene_arg, stderr, temp_scene, SHORT_LOG,
+};
 
 #[test]
 fn json_summary_has_the_interface_keys_in_order() {
-    let dir = tempfile::tempdir().unwrap();
-    let scene = dir.path().join("log.toml");
-    std::fs::write(&scene, SHORT_LOG).unwrap();
-    let out = halfcar(&["run", scene.to_str().unwrap(), "--json"]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    let keys: Vec<&str> = v.as_object().unwrap().keys().map(|k| k.as_str()).collect();
+    let (_dir, scene) = temp_scene("log.toml", SHORT_LOG);
+    let v = json(&halfcar(&["run", scene.to_str().unwrap(), "--json"]));
     let first = [
         "steps",
         "step_cost_us",
@@ -54,7 +19,7 @@ fn json_summary_has_the_interface_keys_in_order() {
         "lift_off",
         "min_speed_kmh",
     ];
-    assert_eq!(&keys[..first.len()], &first);
+    assert_eq!(&keys(&v)[..first.len()], &first);
     assert_eq!(v["steps"], 1000);
     assert!(v["step_cost_us"].as_f64().unwrap() > 0.0);
     assert!(
@@ -64,8 +29,7 @@ fn json_summary_has_the_interface_keys_in_order() {
     let lift = v["lift_off"].as_array().unwrap();
     assert!(!lift.is_empty());
     for l in lift {
-        let keys: Vec<&str> = l.as_object().unwrap().keys().map(|k| k.as_str()).collect();
-        assert_eq!(keys, ["wheel", "start_s", "end_s", "max_gap_m"]);
+        assert_eq!(keys(l), ["wheel", "start_s", "end_s", "max_gap_m"]);
         assert!(["front", "rear"].contains(&l["wheel"].as_str().unwrap()));
     }
     assert!((v["min_speed_kmh"].as_f64().unwrap() - 20.0).abs() < 0.01);
@@ -75,18 +39,12 @@ fn json_summary_has_the_interface_keys_in_order() {
 fn csv_has_units_in_the_header_and_one_row_per_sample() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("run.csv");
-    let scene = scene_path("free-vibration.toml");
-    let out = halfcar(&[
+    ok(&halfcar(&[
         "run",
-        scene.to_str().unwrap(),
+        &scene_arg("free-vibration.toml"),
         "--csv",
         csv.to_str().unwrap(),
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    ]));
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
     let header = lines.next().unwrap();
@@ -104,13 +62,7 @@ fn csv_has_units_in_the_header_and_one_row_per_sample() {
 
 #[test]
 fn divergence_exits_3_and_writes_nothing() {
-    let dir = tempfile::tempdir().unwrap();
-    let scene = dir.path().join("diverge.toml");
-    let text = SHORT_LOG.replace(
-        "[[obstacle]]",
-        "[initial]\nheave_velocity_m_s = 1.0e6\n[[obstacle]]",
-    );
-    std::fs::write(&scene, text).unwrap();
+    let (dir, scene) = temp_scene("diverge.toml", diverging_log());
     let csv = dir.path().join("out.csv");
     let out = halfcar(&[
         "run",
@@ -120,30 +72,25 @@ fn divergence_exits_3_and_writes_nothing() {
         "--json",
     ]);
     assert_eq!(out.status.code(), Some(3));
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = stderr(&out);
     assert!(err.contains("diverged at t = "), "{err}");
     assert!(err.contains("wheel") || err.contains("chassis"), "{err}");
     assert!(out.stdout.is_empty());
     assert!(!csv.exists());
     assert_eq!(
-        std::fs::read_dir(dir.path()).unwrap().count(),
-        1,
+        files_in(dir.path()),
+        ["diverge.toml"],
         "only the scene file"
     );
 }
 
 #[test]
 fn bad_scene_exits_2() {
-    let dir = tempfile::tempdir().unwrap();
-    let scene = dir.path().join("bad.toml");
-    std::fs::write(
-        &scene,
-        SHORT_LOG.replace("mass_kg = 103.5", "mass_kg = -1.0"),
-    )
-    .unwrap();
+    let text = SHORT_LOG.replace("mass_kg = 103.5", "mass_kg = -1.0");
+    let (_dir, scene) = temp_scene("bad.toml", text);
     let out = halfcar(&["run", scene.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("vehicle.mass_kg"));
+    assert!(stderr(&out).contains("vehicle.mass_kg"));
     let missing = halfcar(&["run", "/nonexistent/scene.toml"]);
     assert_eq!(missing.status.code(), Some(2));
 }

@@ -1,44 +1,22 @@
 //! `halfcar linear` and `halfcar frf` end to end: JSON keys and order, CSV headers and
 //! contents, exit codes (0 ok, 1 output failure, 2 bad input).
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-fn halfcar(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_halfcar"))
-        .args(args)
-        .output()
-        .expect("run halfcar")
-}
+use common::{
+    files_in, halfcar, json, keys, ok, parse_csv, scene_arg, scene_text, stderr, temp_scene,
+};
 
-fn paper() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/baja-paper.toml")
-}
-
-fn json_of(out: &Output) -> serde_json::Value {
-    assert!(
-        out.status.success(),
-        "exit {:?}: {}",
-        out.status.code(),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("stdout is JSON")
-}
-
-/// Keys of a JSON object, in the order printed.
-fn keys_in_order(stdout: &[u8]) -> Vec<String> {
-    // serde_json's Value (preserve_order) keeps the printed order.
-    let v: serde_json::Value = serde_json::from_slice(stdout).unwrap();
-    v.as_object().unwrap().keys().cloned().collect()
+/// The paper's scene as a command-line argument.
+fn paper() -> String {
+    scene_arg("baja-paper.toml")
 }
 
 #[test]
 fn linear_json_has_the_interface_keys_first_and_in_order() {
-    let out = halfcar(&["linear", paper().to_str().unwrap(), "--json"]);
-    let v = json_of(&out);
-    let keys = keys_in_order(&out.stdout);
+    let v = json(&halfcar(&["linear", &paper(), "--json"]));
     assert_eq!(
-        &keys[..5],
+        &keys(&v)[..5],
         [
             "peak_heave_m",
             "peak_pitch_rad",
@@ -65,35 +43,26 @@ fn linear_json_has_the_interface_keys_first_and_in_order() {
 fn linear_csv_has_unit_named_columns_and_every_step() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("paper.csv");
-    let out = halfcar(&[
+    ok(&halfcar(&[
         "linear",
-        paper().to_str().unwrap(),
+        &paper(),
         "--csv",
         csv.to_str().unwrap(),
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = std::fs::read_to_string(&csv).unwrap();
-    let mut lines = text.lines();
+    ]));
+    let (header, rows) = parse_csv(&std::fs::read_to_string(&csv).unwrap());
     assert_eq!(
-        lines.next().unwrap(),
+        header.join(","),
         "t_s,heave_m,pitch_rad,heave_velocity_m_s,pitch_velocity_rad_s,\
          heave_acceleration_m_s2,pitch_acceleration_rad_s2,front_input_m,rear_input_m,\
          front_deflection_m,rear_deflection_m,front_force_n,rear_force_n,seat_acceleration_m_s2"
     );
-    let rows: Vec<Vec<f64>> = lines
-        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
-        .collect();
     assert_eq!(rows.len(), 4001);
     assert_eq!(rows[4000][0], 4.0);
     // The CSV's peak heave is the JSON's: the same solve.
     let peak = rows.iter().map(|r| r[1]).fold(0.0f64, f64::max);
     assert!((peak - 0.066597).abs() / 0.066597 < 0.01);
     // Nothing but the file was left in the directory (atomic write, temp renamed).
-    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+    assert_eq!(files_in(dir.path()), ["paper.csv"]);
 }
 
 #[test]
@@ -102,7 +71,7 @@ fn frf_csv_and_json() {
     let csv = dir.path().join("frf.csv");
     let out = halfcar(&[
         "frf",
-        paper().to_str().unwrap(),
+        &paper(),
         "--csv",
         csv.to_str().unwrap(),
         "--json",
@@ -113,29 +82,25 @@ fn frf_csv_and_json() {
         "--max-hz",
         "20",
     ]);
-    let v = json_of(&out);
+    let v = json(&out);
     assert_eq!(v["points"], 50);
     // Wheelbase delay at 20 km/h: 1.338 m / 5.556 m/s.
     assert!((v["delay_s"].as_f64().unwrap() - 1.338 / (20.0 / 3.6)).abs() < 1e-12);
-    let text = std::fs::read_to_string(&csv).unwrap();
-    let mut lines = text.lines();
+    let (header, rows) = parse_csv(&std::fs::read_to_string(&csv).unwrap());
     assert_eq!(
-        lines.next().unwrap(),
+        header.join(","),
         "frequency_hz,heave_gain_m_per_m,heave_phase_deg,pitch_gain_rad_per_m,\
          pitch_phase_deg,seat_acceleration_gain_m_s2_per_m,seat_acceleration_phase_deg,\
          front_travel_gain_m_per_m,front_tyre_load_gain_n_per_m,\
          rear_travel_gain_m_per_m,rear_tyre_load_gain_n_per_m"
     );
-    let rows: Vec<Vec<f64>> = lines
-        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
-        .collect();
     assert_eq!(rows.len(), 50);
     assert!((rows[0][0] - 0.5).abs() < 1e-12 && rows[49][0] == 20.0);
     // Log spacing: constant ratio.
     let r0 = rows[1][0] / rows[0][0];
     assert!((rows[30][0] / rows[29][0] - r0).abs() < 1e-12);
     // Default range 0.1–30 Hz, 200 points.
-    let v = json_of(&halfcar(&["frf", paper().to_str().unwrap(), "--json"]));
+    let v = json(&halfcar(&["frf", &paper(), "--json"]));
     assert_eq!(v["points"], 200);
     assert_eq!(v["min_hz"], 0.1);
     assert_eq!(v["max_hz"], 30.0);
@@ -143,8 +108,7 @@ fn frf_csv_and_json() {
 
 #[test]
 fn exit_codes() {
-    let p = paper();
-    let scene = p.to_str().unwrap();
+    let scene = &paper();
     let code = |args: &[&str]| halfcar(args).status.code();
     // Bad input: 2.
     assert_eq!(code(&["linear", "/nonexistent/scene.toml"]), Some(2));
@@ -158,15 +122,11 @@ fn exit_codes() {
     assert_eq!(code(&["frf", scene, "--max-hz", "nan"]), Some(2));
     assert_eq!(code(&["frf", scene, "--points", "many"]), Some(2));
     // Zero speed: the wheelbase delay is undefined; a usage error, not a crash.
-    let dir = tempfile::tempdir().unwrap();
-    let still = dir.path().join("still.toml");
-    let text = std::fs::read_to_string(&p)
-        .unwrap()
-        .replace("speed_kmh = 20.0", "speed_kmh = 0.0");
-    std::fs::write(&still, text).unwrap();
+    let text = scene_text("baja-paper.toml").replace("speed_kmh = 20.0", "speed_kmh = 0.0");
+    let (dir, still) = temp_scene("still.toml", text);
     let out = halfcar(&["frf", still.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("speed"));
+    assert!(stderr(&out).contains("speed"));
     // The linear response at zero speed is fine (the pulse is prescribed in time).
     assert_eq!(
         code(&["linear", still.to_str().unwrap(), "--json"]),
@@ -189,8 +149,7 @@ fn exit_codes() {
 
 #[test]
 fn log_scene_runs_and_reports_the_rear_onset_from_the_envelope() {
-    let log = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/baja-log.toml");
-    let v = json_of(&halfcar(&["linear", log.to_str().unwrap(), "--json"]));
+    let v = json(&halfcar(&["linear", &scene_arg("baja-log.toml"), "--json"]));
     // Rear wheel (r = 0.29) touches the 40 cm log (R = 0.2, near side at 2 m) at
     // s = 2.2 − 2·sqrt(0.29·0.2) from its start at −1.338 m, at 20 km/h.
     let expected = (2.2 - 2.0 * (0.29f64 * 0.2).sqrt() + 1.338) / (20.0 / 3.6);

@@ -3,6 +3,9 @@
 //! vibration against the closed-form modal solution, static gain, exactness for piecewise-
 //! linear inputs, output consistency.
 
+mod common;
+
+use common::{rel, scene_text};
 use halfcar::linear::frf::{frf, frf_scene, transfer};
 use halfcar::linear::modes::damped_modes;
 use halfcar::linear::response::{
@@ -15,18 +18,10 @@ use halfcar::{Scene, Vehicle};
 use nalgebra::{Complex, Matrix4, Vector4};
 use std::path::Path;
 
-fn paper_scene_text() -> String {
-    std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/scenes/baja-paper.toml"
-    ))
-    .expect("scenes/baja-paper.toml")
-}
-
 /// The paper's scene with another timestep.
 fn paper_scene(timestep_s: f64) -> Scene {
-    let text =
-        paper_scene_text().replace("timestep_s = 0.001", &format!("timestep_s = {timestep_s}"));
+    let text = scene_text("baja-paper.toml")
+        .replace("timestep_s = 0.001", &format!("timestep_s = {timestep_s}"));
     Scene::from_toml_str(&text, Path::new("baja-paper.toml")).expect("valid scene")
 }
 
@@ -49,10 +44,6 @@ const REF_SAMPLES: [(f64, f64, f64); 6] = [
     (1.00, -2.254065408169e-02, 1.677689676641e-02),
     (1.50, -9.739897729033e-04, 2.993991376112e-04),
 ];
-
-fn rel(a: f64, b: f64) -> f64 {
-    (a - b).abs() / b.abs()
-}
 
 /// Largest pointwise error at the reference instants, over the peak magnitude (heave, pitch).
 fn pointwise_error(r: &LinearResponse, dt: f64) -> (f64, f64) {
@@ -243,7 +234,7 @@ fn free_vibration_matches_closed_form_modal_solution_to_1e_9() {
     let r = simulate(&v, &inputs, &init, dt).unwrap();
     let x0 = Vector4::new(0.05, -0.03, 0.2, 0.4);
     // Rounding budget: ~4000 products by Φ (‖Φ‖ ≈ 1), ~1e-16 each, on states of order 0.1,
-    // and the eigen-solution's own ~1e-14: far below the 1e-9 the issue asks for.
+    // and the eigen-solution's own ~1e-14: far below the 1e-9 bound.
     let mut worst = [0.0f64; 6];
     for k in (0..n).step_by(7) {
         let exact = modal_solution(&v, x0, r.t_s[k]);
@@ -271,7 +262,7 @@ fn free_vibration_matches_closed_form_modal_solution_to_1e_9() {
 
 #[test]
 fn free_vibration_scene_has_zero_onset_and_settles() {
-    let text = paper_scene_text()
+    let text = scene_text("baja-paper.toml")
         .split("[[obstacle]]")
         .next()
         .unwrap()
@@ -418,7 +409,7 @@ fn piecewise_linear_inputs_are_exact_at_any_step() {
 #[test]
 fn outputs_are_consistent_with_the_equations_of_motion() {
     let scene =
-        SceneDocument::from_toml_str(paper_scene_text().to_string(), Path::new("baja-paper.toml"))
+        SceneDocument::from_toml_str(scene_text("baja-paper.toml"), Path::new("baja-paper.toml"))
             .unwrap()
             .edited(&[("vehicle.seat_x_m", 0.35)])
             .unwrap();

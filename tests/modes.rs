@@ -1,6 +1,9 @@
 //! The analytic modes: the paper's numbers, two textbook cases from outside the paper, and
 //! property tests of the eigen-solution.
 
+mod common;
+
+use common::{rel, scene_path};
 use halfcar::linear::modes::{damped_modes, undamped_eigen};
 use halfcar::linear::{modes, Matrices, ModeKind};
 use halfcar::vehicle::{Axle, Vehicle};
@@ -32,18 +35,15 @@ fn vehicle(m: f64, j: f64, front: Axle, rear: Axle) -> Vehicle {
     }
 }
 
-fn rel(a: f64, b: f64) -> f64 {
-    ((a - b) / b).abs()
-}
-
 /// The paper (Matos et al. 2020, §4): 2.02 Hz pitch, amplitude ratio −0.40 m in its axes
-/// (y down), 2.76 Hz bounce, 1.55 m. DESIGN.md's independent computation gives the digits
-/// below (2.023 / 2.765 Hz, nodes 0.400 m behind and 1.554 m ahead, damped 1.893 Hz at
-/// ζ 0.361 and 2.550 Hz at ζ 0.379). The paper prints 3 significant figures, so the
-/// tolerance is half a unit in the last printed digit.
+/// (y down), 2.76 Hz bounce, 1.55 m. The digits below are the paper's Table 1 solved to one
+/// more figure outside this code, from the closed-form roots of det(K − ω²M) = 0 and the
+/// roots of det(λ²M + λC + K) = 0 (2.023 / 2.765 Hz, nodes 0.400 m behind and 1.554 m
+/// ahead, damped 1.893 Hz at ζ 0.361 and 2.550 Hz at ζ 0.379); the tolerance is half a unit
+/// in that last digit.
 #[test]
 fn paper_table_1_modes() {
-    let scene = Scene::load("scenes/baja-paper.toml").unwrap();
+    let scene = Scene::load(scene_path("baja-paper.toml")).unwrap();
     let m = modes(scene.vehicle());
     assert_eq!(m[0].kind, ModeKind::Pitch);
     assert_eq!(m[1].kind, ModeKind::Bounce);
@@ -62,7 +62,7 @@ fn paper_table_1_modes() {
 /// N·s/m (printed to 0.01 N·s/m).
 #[test]
 fn damping_ratio_gives_paper_dampers() {
-    let scene = Scene::load("scenes/baja-log.toml").unwrap();
+    let scene = Scene::load(scene_path("baja-log.toml")).unwrap();
     let v = &scene.vehicle();
     assert!((v.front.damping_ns_per_m - 571.44).abs() < 0.005);
     assert!((v.rear.damping_ns_per_m - 780.70).abs() < 0.005);

@@ -7,6 +7,7 @@
 #[macro_use]
 mod common;
 
+use common::halfcar;
 use halfcar::road::random::{self, class_psd_m3, fft_in_place};
 use halfcar::road::Shape;
 use halfcar::scene::Obstacle;
@@ -305,10 +306,7 @@ fn bad_profile_files_name_the_file_the_line_and_the_fault() {
             assert!(msg.contains(&format!("line {l}")), "{msg}");
         }
         // The CLI exits 2 on it.
-        let out = std::process::Command::new(env!("CARGO_BIN_EXE_halfcar"))
-            .args(["modes", path.to_str().unwrap()])
-            .output()
-            .unwrap();
+        let out = halfcar(&["modes", path.to_str().unwrap()]);
         assert_eq!(out.status.code(), Some(2), "{msg}");
     }
     let path = profile_scene(

@@ -1,10 +1,10 @@
-//! MCAP recordings (issue 6): read back with the `mcap` crate's reader, schemas, channels,
+//! MCAP recordings: read back with the `mcap` crate's reader, schemas, channels,
 //! counts against duration × rate, monotonic log times, heave equal to the engine's own run,
 //! byte-identical files, metadata, and atomic output through the CLI.
 
-#[macro_use]
 mod common;
 
+use common::{diverging_log, files_in, halfcar, json, ok, stderr, temp_scene, SHORT_LOG};
 use halfcar::engine;
 use halfcar::record::{
     LinearPoint, RecordFile, RecordOptions, Recorder, FRAME_CHASSIS, FRAME_WORLD, TOPIC_CAR,
@@ -15,20 +15,6 @@ use serde_json::Value;
 use std::collections::BTreeMap;
 use std::io::Cursor;
 use std::path::Path;
-use std::process::{Command, Output};
-
-const SHORT_LOG: &str = paper_car!(
-    "short log run",
-    r#"[run]
-speed_kmh = 20.0
-duration_s = 1.0
-timestep_s = 0.001
-[[obstacle]]
-kind = "log"
-at_m = 1.0
-diameter_m = 0.4
-"#
-);
 
 fn scene(text: &str) -> Scene {
     Scene::from_toml_str(text, Path::new("test.toml")).expect("a valid scene")
@@ -459,18 +445,14 @@ fn a_record_file_dropped_without_commit_leaves_nothing() {
     }
     drop(rec);
     assert!(!target.exists());
-    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
+    assert!(files_in(dir.path()).is_empty());
 
     // Committed, the target appears and the temporary file is gone.
     let mut rec = RecordFile::create(&target, &s, &options(100.0, SHORT_LOG)).unwrap();
     engine::run_observed(&s, &mut |x| rec.observe(x, None)).unwrap();
     let stats = rec.commit().unwrap();
     assert_eq!(stats.samples, 101);
-    let names: Vec<String> = std::fs::read_dir(dir.path())
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    assert_eq!(names, ["run.mcap"]);
+    assert_eq!(files_in(dir.path()), ["run.mcap"]);
     let (mem, _) = record(SHORT_LOG, 100.0, false);
     assert!(
         std::fs::read(&target).unwrap() == mem,
@@ -478,20 +460,11 @@ fn a_record_file_dropped_without_commit_leaves_nothing() {
     );
 }
 
-fn halfcar(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_halfcar"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
 #[test]
 fn cli_run_record_writes_a_readable_recording() {
-    let dir = tempfile::tempdir().unwrap();
-    let scene_file = dir.path().join("log.toml");
-    std::fs::write(&scene_file, SHORT_LOG).unwrap();
+    let (dir, scene_file) = temp_scene("log.toml", SHORT_LOG);
     let out_file = dir.path().join("log.mcap");
-    let out = halfcar(&[
+    let v = json(&halfcar(&[
         "run",
         scene_file.to_str().unwrap(),
         "--record",
@@ -499,13 +472,7 @@ fn cli_run_record_writes_a_readable_recording() {
         "--record-hz",
         "50",
         "--json",
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    ]));
     assert_eq!(v["steps"], 1000);
     let bytes = std::fs::read(&out_file).unwrap();
     let all = messages(&bytes);
@@ -515,22 +482,21 @@ fn cli_run_record_writes_a_readable_recording() {
     assert_eq!(md.metadata["scene_toml"], SHORT_LOG, "the file's own text");
     assert_eq!(md.metadata["record_hz"], "50");
     assert_eq!(
-        std::fs::read_dir(dir.path()).unwrap().count(),
-        2,
+        files_in(dir.path()),
+        ["log.mcap", "log.toml"],
         "no temp file left"
     );
 
     // Same scene again through the CLI: the same bytes.
     let again = dir.path().join("again.mcap");
-    let out = halfcar(&[
+    ok(&halfcar(&[
         "run",
         scene_file.to_str().unwrap(),
         "--record",
         again.to_str().unwrap(),
         "--record-hz",
         "50",
-    ]);
-    assert!(out.status.success());
+    ]));
     assert!(std::fs::read(&again).unwrap() == bytes);
 
     let bad = halfcar(&[
@@ -546,13 +512,7 @@ fn cli_run_record_writes_a_readable_recording() {
 
 #[test]
 fn cli_diverging_run_leaves_no_recording() {
-    let dir = tempfile::tempdir().unwrap();
-    let scene_file = dir.path().join("diverge.toml");
-    let text = SHORT_LOG.replace(
-        "[[obstacle]]",
-        "[initial]\nheave_velocity_m_s = 1.0e6\n[[obstacle]]",
-    );
-    std::fs::write(&scene_file, text).unwrap();
+    let (dir, scene_file) = temp_scene("diverge.toml", diverging_log());
     let target = dir.path().join("out.mcap");
     let out = halfcar(&[
         "run",
@@ -560,17 +520,12 @@ fn cli_diverging_run_leaves_no_recording() {
         "--record",
         target.to_str().unwrap(),
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(3),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    assert!(String::from_utf8_lossy(&out.stderr).contains("diverged"));
+    assert_eq!(out.status.code(), Some(3), "{}", stderr(&out));
+    assert!(stderr(&out).contains("diverged"));
     assert!(!target.exists());
     assert_eq!(
-        std::fs::read_dir(dir.path()).unwrap().count(),
-        1,
+        files_in(dir.path()),
+        ["diverge.toml"],
         "only the scene file: no target, no temporary file"
     );
 }

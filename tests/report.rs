@@ -1,12 +1,9 @@
 //! `halfcar report SCENE --out DIR` on the paper's scene (the real binary): the file, its
 //! sections, and every embedded image a valid PNG.
 
-use std::path::Path;
-use std::process::Command;
+mod common;
 
-fn halfcar() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_halfcar"))
-}
+use common::{files_in, halfcar, ok, scene_arg, stderr};
 
 fn base64_decode(s: &str) -> Vec<u8> {
     let value = |c: u8| -> u32 {
@@ -86,30 +83,18 @@ fn check_png(png: &[u8]) -> (u32, u32) {
 fn report_on_the_paper_scene_has_its_sections_and_valid_embedded_pngs() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("rep");
-    let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/baja-paper.toml");
-    let run = halfcar()
-        .args([
-            "report",
-            scene.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-        ])
-        .args(["--comfort-duration-s", "8"])
-        .output()
-        .unwrap();
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
-    );
+    ok(&halfcar(&[
+        "report",
+        &scene_arg("baja-paper.toml"),
+        "--out",
+        out.to_str().unwrap(),
+        "--comfort-duration-s",
+        "8",
+    ]));
     let path = out.join("report.html");
     let html = std::fs::read_to_string(&path).unwrap();
     // Only the report is left in the directory (no temporary figure files).
-    let names: Vec<String> = std::fs::read_dir(&out)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    assert_eq!(names, vec!["report.html".to_string()]);
+    assert_eq!(files_in(&out), ["report.html"]);
     for (id, title) in halfcar::report::SECTIONS {
         assert!(
             html.contains(&format!("<h2 id=\"{id}\">{title}</h2>")),
@@ -118,7 +103,7 @@ fn report_on_the_paper_scene_has_its_sections_and_valid_embedded_pngs() {
     }
     for needle in [
         "Baja UFMA half car",
-        "2.0234",  // pitch mode, Hz (DESIGN.md: 2.023)
+        "2.0234",  // pitch mode, Hz (tests/modes.rs: 2.023)
         "2.7646",  // bounce mode, Hz (2.765)
         "Merling", // criteria sources
         "Samant",
@@ -168,25 +153,18 @@ fn base64_decoder_matches_rfc_4648_vectors() {
 #[test]
 fn report_usage_errors_exit_2() {
     let dir = tempfile::tempdir().unwrap();
-    let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/baja-paper.toml");
     let out = dir.path().to_str().unwrap();
-    let bad = halfcar()
-        .args([
-            "report",
-            scene.to_str().unwrap(),
-            "--out",
-            out,
-            "--road-class",
-            "Q",
-        ])
-        .output()
-        .unwrap();
+    let bad = halfcar(&[
+        "report",
+        &scene_arg("baja-paper.toml"),
+        "--out",
+        out,
+        "--road-class",
+        "Q",
+    ]);
     assert_eq!(bad.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&bad.stderr).contains("--road-class"));
-    let missing = halfcar()
-        .args(["report", "no-such-scene.toml", "--out", out])
-        .output()
-        .unwrap();
+    assert!(stderr(&bad).contains("--road-class"));
+    let missing = halfcar(&["report", "no-such-scene.toml", "--out", out]);
     assert_eq!(missing.status.code(), Some(2));
     assert!(!dir.path().join("report.html").exists());
 }

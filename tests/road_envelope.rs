@@ -2,6 +2,9 @@
 //! bridged pothole, a ramp's slope and crests; a brute-force check for every kind; the
 //! slope against finite differences; the scene's road inputs with several obstacles.
 
+#[macro_use]
+mod common;
+
 use halfcar::linear::response::road_inputs;
 use halfcar::road::envelope::Envelope;
 use halfcar::road::Shape;
@@ -360,28 +363,13 @@ fn slope_is_the_derivative_of_the_rise() {
     assert!(checked > 700);
 }
 
+/// The paper's car with a 0.35 m rear wheel (so each axle has its own envelope) over
+/// `obstacles` at `speed_kmh`, 4 s at 1 ms.
 fn scene(obstacles: &str, speed_kmh: f64) -> Scene {
     let text = format!(
-        r#"
-name = "envelope test"
-[vehicle]
-mass_kg = 103.5
-pitch_inertia_kg_m2 = 64.35
-[vehicle.front]
-cg_distance_m = 0.708
-stiffness_n_per_m = 9859.46
-damping_ns_per_m = 571.44
-[vehicle.rear]
-cg_distance_m = 0.630
-stiffness_n_per_m = 18402.70
-damping_ns_per_m = 780.70
-wheel_radius_m = 0.35
-[run]
-speed_kmh = {speed_kmh}
-duration_s = 4.0
-timestep_s = 0.001
-{obstacles}
-"#
+        "{}wheel_radius_m = 0.35\n[run]\nspeed_kmh = {speed_kmh}\nduration_s = 4.0\n\
+         timestep_s = 0.001\n{obstacles}\n",
+        paper_car!("envelope test", "")
     );
     Scene::from_toml_str(&text, Path::new("test.toml")).unwrap()
 }

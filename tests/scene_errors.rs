@@ -1,34 +1,22 @@
 //! Bad scene input: every case gets one clear message on stderr naming the file and the
 //! key, and exit code 2 — never a panic. Runs the real binary.
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+mod common;
+
+use common::{halfcar, ok, scene_arg, stderr, temp_scene};
+use std::path::Path;
 
 const GOOD: &str = include_str!("../scenes/baja-log.toml");
 
-fn halfcar(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_halfcar"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn write(dir: &Path, name: &str, bytes: &[u8]) -> PathBuf {
-    let p = dir.join(name);
-    std::fs::write(&p, bytes).unwrap();
-    p
-}
-
 /// Runs `modes` on the text, expects exit code 2 and every `needles` in stderr.
 fn rejects(text: &str, needles: &[&str]) {
-    let dir = tempfile::tempdir().unwrap();
-    let path = write(dir.path(), "scene.toml", text.as_bytes());
+    let (_dir, path) = temp_scene("scene.toml", text);
     rejects_path(&path, needles);
 }
 
 fn rejects_path(path: &Path, needles: &[&str]) {
     let out = halfcar(&["modes", path.to_str().unwrap()]);
-    let stderr = String::from_utf8_lossy(&out.stderr);
+    let stderr = stderr(&out);
     assert_eq!(out.status.code(), Some(2), "stderr: {stderr}");
     assert!(out.stdout.is_empty(), "nothing on stdout for a bad scene");
     assert!(!stderr.contains("panicked"), "{stderr}");
@@ -49,8 +37,7 @@ fn edit(from: &str, to: &str) -> String {
 
 #[test]
 fn the_good_scene_loads() {
-    let out = halfcar(&["modes", "scenes/baja-log.toml"]);
-    assert_eq!(out.status.code(), Some(0));
+    ok(&halfcar(&["modes", &scene_arg("baja-log.toml")]));
 }
 
 #[test]
@@ -70,12 +57,7 @@ fn directory() {
 fn empty_and_binary_files() {
     rejects("", &["empty"]);
     rejects("  \n# only a comment\n", &["empty"]);
-    let dir = tempfile::tempdir().unwrap();
-    let p = write(
-        dir.path(),
-        "bin.toml",
-        &[0x89, b'P', b'N', b'G', 0, 1, 2, 0xff],
-    );
+    let (_dir, p) = temp_scene("bin.toml", [0x89, b'P', b'N', b'G', 0, 1, 2, 0xff]);
     rejects_path(&p, &["not a text file"]);
 }
 

@@ -6,14 +6,16 @@
 #[macro_use]
 mod common;
 
+use common::{command, halfcar, ok, parse_csv, scene_path, stderr, temp_scene};
 use halfcar::compare::{compare, CompareOptions};
 use halfcar::scene::{Scene, SceneDocument};
 use halfcar::sweep::{Axis, Shard, Sweep, SweepError};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
-/// The paper's car over a log, short and coarse so a debug build stays fast.
-const SHORT_LOG: &str = paper_car!(
+/// The paper's car over a log, short and at a coarse 2 ms step so twenty points stay fast in
+/// a debug build.
+const COARSE_LOG: &str = paper_car!(
     "short log sweep",
     r#"[run]
 speed_kmh = 20.0
@@ -34,23 +36,6 @@ const GRID: [&str; 4] = [
     "run.speed_kmh=4:22:2",
 ];
 
-fn halfcar(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_halfcar"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn ok(out: &Output) -> String {
-    assert!(
-        out.status.success(),
-        "exit {:?}: {}",
-        out.status.code(),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout.clone()).expect("UTF-8 CSV")
-}
-
 struct Fixture {
     dir: tempfile::TempDir,
     scene: PathBuf,
@@ -58,9 +43,7 @@ struct Fixture {
 
 impl Fixture {
     fn new() -> Fixture {
-        let dir = tempfile::tempdir().unwrap();
-        let scene = dir.path().join("log.toml");
-        std::fs::write(&scene, SHORT_LOG).unwrap();
+        let (dir, scene) = temp_scene("log.toml", COARSE_LOG);
         Fixture { dir, scene }
     }
 
@@ -77,21 +60,6 @@ impl Fixture {
     }
 }
 
-/// Parses a CSV into its header and rows of numbers.
-fn parse(csv: &str) -> (Vec<String>, Vec<Vec<f64>>) {
-    let mut lines = csv.lines();
-    let header = lines
-        .next()
-        .expect("a header")
-        .split(',')
-        .map(String::from)
-        .collect();
-    let rows = lines
-        .map(|l| l.split(',').map(|v| v.parse().expect("a number")).collect())
-        .collect();
-    (header, rows)
-}
-
 fn column(header: &[String], rows: &[Vec<f64>], name: &str) -> Vec<f64> {
     let k = header
         .iter()
@@ -106,7 +74,7 @@ fn grid_of_two_by_ten_end_to_end() {
     let csv_path = f.path("sweep.csv");
     let out = f.sweep(&["--csv", csv_path.to_str().unwrap()]);
     assert!(ok(&out).is_empty(), "with --csv nothing goes to stdout");
-    let (header, rows) = parse(&std::fs::read_to_string(&csv_path).unwrap());
+    let (header, rows) = parse_csv(&std::fs::read_to_string(&csv_path).unwrap());
     assert_eq!(
         &header[..4],
         &[
@@ -189,7 +157,7 @@ fn same_csv_with_one_thread_and_two() {
     let one = ok(&f.sweep(&["--threads", "1", "--no-timing"]));
     let two = ok(&f.sweep(&["--threads", "2", "--no-timing"]));
     assert_eq!(one, two);
-    let (header, rows) = parse(&one);
+    let (header, rows) = parse_csv(&one);
     assert!(!header.iter().any(|h| h == "step_cost_us"));
     assert_eq!(rows.len(), 20);
 }
@@ -264,7 +232,7 @@ fn refused(f: &Fixture, set: &[&str], words: &[&str]) {
     }
     args.extend(["--csv", csv.to_str().unwrap()]);
     let out = halfcar(&args);
-    let err = String::from_utf8_lossy(&out.stderr);
+    let err = stderr(&out);
     assert_eq!(out.status.code(), Some(2), "{set:?}: {err}");
     assert!(out.stdout.is_empty(), "{set:?}");
     assert!(!csv.exists(), "{set:?}: no work, no output");
@@ -339,14 +307,10 @@ fn bad_set_input_is_refused_before_any_work() {
     // Other arguments.
     let out = f.sweep(&["--shard", "4/3"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--shard `4/3`"));
+    assert!(stderr(&out).contains("--shard `4/3`"));
     let out = f.sweep(&["--metric", "nrmse_pich"]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("nrmse_pitch"));
-}
-
-fn scene_path() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/baja-log.toml")
+    assert!(stderr(&out).contains("nrmse_pitch"));
 }
 
 #[test]
@@ -355,19 +319,23 @@ fn each_point_is_the_scene_with_its_values_set() {
         Axis::parse("vehicle.front.damping_ns_per_m=400,600").unwrap(),
         Axis::parse("run.speed_kmh=5:15:5").unwrap(),
     ];
-    let sweep = Sweep::new(SceneDocument::load(scene_path()).unwrap(), axes).unwrap();
+    let sweep = Sweep::new(
+        SceneDocument::load(scene_path("baja-log.toml")).unwrap(),
+        axes,
+    )
+    .unwrap();
     assert_eq!(sweep.len(), 6);
     assert_eq!(sweep.values(4), vec![600.0, 10.0]);
     let scene = sweep.scene(4).unwrap();
     // damping_ratio was dropped for the front axle and kept for the rear.
     assert_eq!(scene.vehicle().front.damping_ns_per_m, 600.0);
-    let base = Scene::load(scene_path()).unwrap();
+    let base = Scene::load(scene_path("baja-log.toml")).unwrap();
     assert_eq!(scene.vehicle().rear, base.vehicle().rear);
     assert_eq!(scene.run().speed_kmh, 10.0);
     assert_eq!(scene.obstacles(), base.obstacles());
 
     // A sweep row is the same comparison as `compare` run on that scene by hand.
-    let text = SHORT_LOG
+    let text = COARSE_LOG
         .replace("speed_kmh = 20.0", "speed_kmh = 1.0")
         .replace("duration_s = 1.0", "duration_s = 0.6");
     let sweep = Sweep::new(
@@ -389,7 +357,7 @@ fn each_point_is_the_scene_with_its_values_set() {
 #[test]
 fn library_errors_name_the_point() {
     let e = Sweep::new(
-        SceneDocument::load(scene_path()).unwrap(),
+        SceneDocument::load(scene_path("baja-log.toml")).unwrap(),
         vec![
             Axis::parse("run.speed_kmh=10,20").unwrap(),
             Axis::parse("run.timestep_s=0.001,0").unwrap(),
@@ -408,20 +376,18 @@ fn library_errors_name_the_point() {
 /// in the current directory.
 #[test]
 fn profile_files_resolve_beside_the_swept_scene() {
-    let dir = tempfile::tempdir().unwrap();
+    let text = COARSE_LOG.replace(
+        "kind = \"log\"\nat_m = 0.5\ndiameter_m = 0.4",
+        "kind = \"profile\"\nfile = \"road.csv\"",
+    );
+    assert!(text.contains("profile"), "test setup");
+    let (dir, scene) = temp_scene("scene.toml", text);
     std::fs::write(
         dir.path().join("road.csv"),
         "x_m,height_m\n0.5,0\n1.0,0.03\n1.5,0\n",
     )
     .unwrap();
-    let text = SHORT_LOG.replace(
-        "kind = \"log\"\nat_m = 0.5\ndiameter_m = 0.4",
-        "kind = \"profile\"\nfile = \"road.csv\"",
-    );
-    assert!(text.contains("profile"), "test setup");
-    let scene = dir.path().join("scene.toml");
-    std::fs::write(&scene, text).unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_halfcar"))
+    let out = command()
         .args([
             "sweep",
             scene.to_str().unwrap(),
@@ -432,15 +398,5 @@ fn profile_files_resolve_beside_the_swept_scene() {
         .current_dir(std::env::temp_dir())
         .output()
         .unwrap();
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    assert_eq!(
-        String::from_utf8_lossy(&out.stdout).lines().count(),
-        3,
-        "header + 2 points"
-    );
+    assert_eq!(ok(&out).lines().count(), 3, "header + 2 points");
 }

@@ -1,4 +1,13 @@
-//! Shared test fixtures.
+//! Shared test fixtures: the paper's car, the short log scene, the shipped scenes, the CLI
+//! runner and the helpers that read what it prints.
+//!
+//! Each test file includes this with `mod common;` (`#[macro_use]` for `paper_car!`) and uses
+//! a part of it.
+#![allow(dead_code)]
+
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
 
 /// Scene text for the paper's car (Table 1, ζ = 0.4 on both axles) named `$name`, followed by
 /// `$rest` (the `[run]` table, obstacles, `[engine]`). A `const`-friendly macro: `concat!`
@@ -16,4 +25,130 @@ macro_rules! paper_car {
             $rest
         )
     };
+}
+
+/// The paper's car over its 40 cm log at 20 km/h, cut to 1 s at 1 ms (1000 steps) with the
+/// log at 1 m: short enough for a debug build, and both wheels still leave the ground.
+pub const SHORT_LOG: &str = paper_car!(
+    "short log run",
+    r#"[run]
+speed_kmh = 20.0
+duration_s = 1.0
+timestep_s = 0.001
+[[obstacle]]
+kind = "log"
+at_m = 1.0
+diameter_m = 0.4
+"#
+);
+
+/// [`SHORT_LOG`] with an absurd initial heave rate (10⁶ m/s) that flies the car off: the
+/// engine stops it as diverged.
+pub fn diverging_log() -> String {
+    SHORT_LOG.replace(
+        "[[obstacle]]",
+        "[initial]\nheave_velocity_m_s = 1.0e6\n[[obstacle]]",
+    )
+}
+
+/// A command for the `halfcar` binary under test, for what `halfcar` cannot set (the
+/// working directory).
+pub fn command() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_halfcar"))
+}
+
+/// Runs `halfcar ARGS` to the end.
+pub fn halfcar(args: &[&str]) -> Output {
+    command().args(args).output().expect("the binary runs")
+}
+
+/// Asserts the run exited 0 (printing its exit code and stderr if not) and returns stdout.
+pub fn ok(out: &Output) -> String {
+    assert!(
+        out.status.success(),
+        "exit {:?}: {}",
+        out.status.code(),
+        stderr(out)
+    );
+    String::from_utf8(out.stdout.clone()).expect("stdout is UTF-8")
+}
+
+/// [`ok`], then stdout parsed as JSON.
+pub fn json(out: &Output) -> Value {
+    serde_json::from_str(&ok(out)).expect("stdout is JSON")
+}
+
+/// The keys of a JSON object in the order printed (serde_json's `preserve_order`).
+pub fn keys(v: &Value) -> Vec<&str> {
+    v.as_object()
+        .expect("a JSON object")
+        .keys()
+        .map(|k| k.as_str())
+        .collect()
+}
+
+/// The run's stderr as text.
+pub fn stderr(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+/// The shipped scenes' folder, `scenes/` at the crate root.
+pub fn scenes_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes")
+}
+
+/// A shipped scene, `scenes/NAME` (e.g. `"baja-paper.toml"`).
+pub fn scene_path(name: &str) -> PathBuf {
+    scenes_dir().join(name)
+}
+
+/// A shipped scene's path as a command-line argument.
+pub fn scene_arg(name: &str) -> String {
+    let path = scene_path(name);
+    path.to_str().expect("a UTF-8 path").to_string()
+}
+
+/// The text of a shipped scene, `scenes/NAME`.
+pub fn scene_text(name: &str) -> String {
+    let path = scene_path(name);
+    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// A new temporary directory holding `contents` as the file `name`; the directory is removed
+/// when the returned guard drops.
+pub fn temp_scene(name: &str, contents: impl AsRef<[u8]>) -> (tempfile::TempDir, PathBuf) {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let path = dir.path().join(name);
+    std::fs::write(&path, contents).expect("the scene file writes");
+    (dir, path)
+}
+
+/// The names of the entries of `dir`, sorted.
+pub fn files_in(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .expect("the directory reads")
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}
+
+/// A CSV of numbers: its header's column names and its rows.
+pub fn parse_csv(csv: &str) -> (Vec<String>, Vec<Vec<f64>>) {
+    let mut lines = csv.lines();
+    let header = lines
+        .next()
+        .expect("a header")
+        .split(',')
+        .map(String::from)
+        .collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|v| v.parse().expect("a number")).collect())
+        .collect();
+    (header, rows)
+}
+
+/// Relative difference |a − b| / |b|.
+pub fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
 }
