@@ -435,7 +435,7 @@ fn torque_drive_says_whether_it_climbed() {
 /// rolling wheel's spring settles 13 mm compressed, growing as v², 0.35 mm at 20 km/h, 90
 /// times less at 4 iterations. It is a steady offset, reported in the README.)
 #[test]
-fn far_down_the_road_the_rig_keeps_to_its_path() {
+fn floating_origin_keeps_path_and_ride_3_6_km_down_the_road() {
     let s = scene(
         DAMPED,
         "",
@@ -477,7 +477,7 @@ fn far_down_the_road_the_rig_keeps_to_its_path() {
 /// front wheel 2.8 m behind its start by 30 s (its rear wheel spinning free at the governed
 /// speed).
 #[test]
-fn a_stuck_car_has_not_diverged() {
+fn stuck_torque_car_stays_against_the_log_without_diverging() {
     let s = scene(
         DAMPED,
         "",
