@@ -1,4 +1,4 @@
-//! Recording overhead per step (issue 6): the 40 cm log scene (scenes/baja-log.toml, 1 ms
+//! Recording overhead per step: the 40 cm log scene (scenes/baja-log.toml, 1 ms
 //! step) stepped bare, and stepped with a [`Recorder`] observing every sample at 100 Hz (the
 //! default) and at 1 kHz (every step). One criterion iteration is one step (plus the
 //! observe call); the world and the recorder (into memory) are rebuilt, untimed, when a run

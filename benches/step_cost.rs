@@ -47,7 +47,7 @@ fn solver_iterations(c: &mut Criterion) {
     group.finish();
 }
 
-/// The settings the README compares with MuJoCo: Rapier's defaults (4 iterations, 1
+/// The settings docs/performance.md compares with MuJoCo: Rapier's defaults (4 iterations, 1
 /// stabilization pass) against the cheapest that pass every accuracy test
 /// (`tests/engine.rs`, `fast_settings_keep_the_accuracy`: 1 iteration, Rapier's one
 /// stabilization pass).

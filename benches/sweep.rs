@@ -1,7 +1,7 @@
 //! Sweep throughput: points per second of `Sweep::run` on rayon pools of 1 and 2 threads.
 //! Parallel efficiency = (points/s on 2) / (2 × points/s on 1); the target is ≥ 90 % on a
-//! 2-core machine, and `alu_ceiling` measures, in the same run, what this machine gives a
-//! load that touches no memory at all.
+//! 2-core machine, and `alu_ceiling` measures, in the same run, what the machine it runs on
+//! gives a load that touches no memory at all (docs/performance.md has both).
 //!
 //! The sweep is the paper's car over the 40 cm log (scenes/baja-log.toml) shortened to 1 s at
 //! a 1 ms step, 64 speeds from 5 to 20.75 km/h: each point a full `compare` (engine run plus
@@ -54,9 +54,10 @@ fn throughput(c: &mut Criterion) {
 }
 
 /// The machine's own ceiling, measured in the same run: units of pure register arithmetic
-/// (no memory traffic) on rayon pools of 1 and 2 threads. Two vCPUs of this machine's kind
-/// give a register loop 81–88 % of twice one vCPU's speed (two separate processes: 83–88 %),
-/// so this, not 100 %, is what the sweep's parallel efficiency is set against.
+/// (no memory traffic) on rayon pools of 1 and 2 threads. On the 2-vCPU machine of
+/// docs/performance.md two vCPUs give a register loop 81–88 % of twice one vCPU's speed (two
+/// separate processes: 83–88 %), so this, not 100 %, is what the sweep's parallel efficiency
+/// is set against.
 fn alu_ceiling(c: &mut Criterion) {
     const UNITS: u64 = 64;
     fn unit() -> f64 {

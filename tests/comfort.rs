@@ -3,7 +3,7 @@
 //! Reference factors: ISO 2631-1:1997 Table 3 (W_k column, given ×1000 to three
 //! significant figures), the same values ISO 8041-1 tabulates at the exact band centres
 //! 10^(n/10) Hz (it prints 0.4825 at 1 Hz, 1.054 at 6.31 Hz, 0.988 at 10 Hz, 0.0887 at
-//! 100 Hz). Error budget for the 2 % acceptance: table rounding ≤ 0.5 unit in 418 (0.12 %)
+//! 100 Hz). Error budget for the 2 % bound: table rounding ≤ 0.5 unit in 418 (0.12 %)
 //! to 0.5 in 132 (0.4 %); the analytic filter is the standard's own definition, so the rest
 //! is margin.
 
@@ -47,9 +47,9 @@ fn wk_matches_the_tabulated_factors_within_2_percent_from_0_5_to_80_hz() {
 }
 
 #[test]
-fn wk_matches_the_iso_8041_points_quoted_in_the_issue() {
-    // ISO 8041-1 values at exact band centres; 100 Hz is outside the acceptance range
-    // but checks the band-limiting low pass.
+fn wk_matches_the_iso_8041_points_at_exact_band_centres() {
+    // ISO 8041-1 values at exact band centres; 100 Hz is outside the 0.5–80 Hz range checked
+    // against Table 3 but checks the band-limiting low pass.
     for (f, table) in [
         (1.0, 0.4825),
         (10f64.powf(0.8), 1.054),

@@ -1,7 +1,9 @@
-//! Acceptance tests of the Rapier engine model (issue 4): static equilibrium, free vibration
+//! The Rapier engine model against its references: static equilibrium, free vibration
 //! against the linear model, energy, the log, torque drive, determinism.
 //!
 //! Every tolerance states where its reference comes from and what error budget it allows.
+//! The measured values are in docs/models.md; the tests print theirs
+//! (`cargo test --test engine -- --nocapture`).
 
 #[macro_use]
 mod common;
@@ -71,13 +73,13 @@ fn free_nrmse(scene: &Scene) -> (f64, f64, EngineRun) {
     (nrmse(&run.heave_m, &y), nrmse(&run.pitch_rad, &th), run)
 }
 
-/// Contact settings of these tests: Rapier's contact natural frequency at 300 Hz (600 Hz
-/// against the fixed road), damping ratio 10 (Rapier's). Why: Rapier's soft contact is a
-/// spring of the wheel's mass times ω², in series with the suspension. At the scene default
-/// (30 Hz, so 60 Hz against the road) a 2 kg wheel under ~500 N sinks
-/// F / (m (2π·60)²) = 1.75 mm, which alone is 6 % of a 3 cm free-vibration swing (see
-/// `default_contacts_sink_the_wheels_as_predicted`). At 600 Hz the sink is 0.018 mm and the
-/// series compliance 0.3 % of k_f.
+/// Contact settings of these tests, set here so that they do not move with the scene default
+/// (which is the same, docs/models.md): contact natural frequency 300 Hz (600 Hz against the
+/// fixed road), damping ratio 10 (Rapier's). Why: Rapier's soft contact is a spring of the
+/// wheel's mass times ω², in series with the suspension. At Rapier's own 30 Hz (60 Hz
+/// against the road) a 2 kg wheel under ~500 N sinks F / (m (2π·60)²) = 1.75 mm, which alone
+/// is 6 % of a 3 cm free-vibration swing. At 600 Hz the sink is 0.018 mm (see
+/// `default_contacts_sink_the_wheels_as_predicted`) and the series compliance 0.3 % of k_f.
 const STIFF: &str = "[engine]\ncontact_natural_frequency_hz = 300.0";
 
 /// Largest relative deviation of the suspension energy from its initial value over a run:
@@ -163,8 +165,9 @@ fn stepping_streams_the_same_samples_as_run() {
 /// Static equilibrium, found by construction and verified by settling for 2 s: the spring
 /// forces are M·g split by the axle loads (`Vehicle::static_load_n`, M·g·l_other/L), the sag
 /// is that over k, the CG stands at `cg_height_m` and the wheel centres at the wheel radius,
-/// the road carries the whole weight. Tolerance 0.1 % (the issue's); the budget: contact sink
-/// 0.018 mm at 600 Hz (0.006 % of 0.29 m), f32 positions ~3e-8 m, f32 forces ~1e-5 relative.
+/// the road carries the whole weight. Tolerance 0.1 %, ten times the error budget: contact
+/// sink 0.018 mm at 600 Hz (0.006 % of 0.29 m), f32 positions ~3e-8 m, f32 forces ~1e-5
+/// relative.
 #[test]
 fn static_equilibrium_matches_axle_loads() {
     let s = scene(
@@ -217,10 +220,13 @@ fn other(axle: AxleId) -> AxleId {
     }
 }
 
-/// The scene-default contact (30 Hz, 60 Hz against the road) is a spring of the wheel's mass
-/// times (2π·60 Hz)² under the wheel: it sinks by (axle load + wheel weight) / (m ω²),
-/// 1.75 mm front. This is the documented cost of the default; checked to 2 % (the steady
-/// state of Rapier's soft constraint, measured 0.2 % off the ideal spring).
+/// The scene-default contact (300 Hz, 600 Hz against the road, docs/models.md) is a spring of
+/// the wheel's mass times (2π·600 Hz)² under the wheel: it sinks by (axle load + wheel
+/// weight) / (m ω²), 0.0175 mm front. Checked to 2 %. The steady state of Rapier's soft
+/// constraint falls short of the ideal spring by more as the contact stiffens (ω against a
+/// 0.25 ms substep): measured −0.2 % at Rapier's own 30 Hz, −0.5 % at 100 Hz, −1.9 % front
+/// and −1.8 % rear at this 300 Hz (printed), −6.8 % at 1 kHz. At 300 Hz the 2 % bound has
+/// little room left.
 #[test]
 fn default_contacts_sink_the_wheels_as_predicted() {
     let s = scene(
@@ -236,6 +242,12 @@ fn default_contacts_sink_the_wheels_as_predicted() {
         let omega = std::f64::consts::TAU * 2.0 * s.engine().contact_natural_frequency_hz;
         let predicted = load / (a.wheel_mass_kg * omega * omega);
         let sink = -run.wheel(axle).rise_m[run.steps];
+        eprintln!(
+            "{axle:?}: sink {:.5} mm, predicted {:.5} mm ({:+.2} %)",
+            1e3 * sink,
+            1e3 * predicted,
+            100.0 * (sink / predicted - 1.0)
+        );
         assert!(
             ((sink - predicted) / predicted).abs() < 0.02,
             "{axle:?}: sink {sink} m, predicted {predicted} m"
@@ -244,10 +256,11 @@ fn default_contacts_sink_the_wheels_as_predicted() {
 }
 
 /// Free vibration, hub at CG height (the default `cg_height_m`): a 2 cm / 0.02 rad kick on a
-/// flat road against the linear free response exp(A t) x0 over 3 s. Tolerance 1 % NRMSE (the
-/// issue's). Measured (this machine, 1 ms): 4 iterations heave 0.07 %, pitch 0.04 %;
-/// 1 iteration 0.11 % / 0.17 %. Budget: contact compliance 0.3 % of k_f, the motor's implicit
-/// integration at the substep (~1e-4 m against the continuous solution), f32.
+/// flat road against the linear free response exp(A t) x0 over 3 s. Tolerance 1 % NRMSE,
+/// with room over the error budget: contact compliance 0.3 % of k_f, the motor's implicit
+/// integration at the substep (~1e-4 m against the continuous solution), f32. Measured
+/// (docs/models.md, 1 ms): 4 iterations heave 0.075 %, pitch 0.019 %; 1 iteration 0.087 % /
+/// 0.058 %.
 #[test]
 fn free_vibration_matches_linear_model() {
     for iterations in [1, 4] {
@@ -263,7 +276,7 @@ fn free_vibration_matches_linear_model() {
 }
 
 /// Hub 0.3 m below the CG (`cg_height_m` = 0.59 m, wheel radius 0.29 m). The engine departs
-/// from the 2-DOF model, mostly in pitch (measured NRMSE: pitch 0.44 %, heave 0.13 %), for a
+/// from the 2-DOF model, mostly in pitch (printed NRMSE: pitch 0.45 %, heave 0.12 %), for a
 /// physical reason: the suspension axis is fixed to the body, so when the body pitches by θ the
 /// road's vertical reaction N on each wheel has a component N·θ across that axis, which the
 /// joint carries into the body at the hub, h = 0.3 m below the CG. That is a moment h·N·θ in
@@ -271,9 +284,9 @@ fn free_vibration_matches_linear_model() {
 /// ≈ 305 N·m/rad against K_θθ = k_f l_f² + k_r l_r² ≈ 12 246 N·m/rad (2.5 %). Adding it to the
 /// linear model's K_θθ, together with the inertia of the rolling wheels that the hub drags
 /// back and forth by h·θ (pitch inertia + Σ 1.5·m·h² = 0.54 kg·m², 0.8 % of J0), must remove
-/// most of the difference; measured, the pitch NRMSE drops from 0.42 % to 0.06 %, the level
-/// of the hub-at-CG case, which proves the cause. (Undamped, the pitch mode runs 1.4 % slow
-/// and the bounce mode 0.3 % slow with the hub there.)
+/// most of the difference; the test prints the pitch NRMSE dropping from 0.45 % to 0.04 %,
+/// the level of the hub-at-CG case, which proves the cause. (Undamped, the pitch mode runs
+/// 1.4 % slow and the bounce mode 0.3 % slow with the hub there.)
 #[test]
 fn hub_below_cg_adds_geometric_pitch_stiffness() {
     let s = free_scene(DAMPED, "cg_height_m = 0.59", 3.0, STIFF);
@@ -311,7 +324,8 @@ fn hub_below_cg_adds_geometric_pitch_stiffness() {
 /// Undamped car (c = 0): the modal coordinates η = Φᵀ M q of the engine's ring-down oscillate
 /// at the frequencies of `linear::modes` (from zero crossings over 5 s, about 10 to 14
 /// periods, crossing times interpolated to ~1e-5 s, so the estimate is good to ~0.01 %).
-/// Tolerance 1 % (the issue's); the contact compliance alone lowers them ~0.15 %.
+/// Tolerance 1 %, over six times the contact compliance's share (0.3 % of k_f, at most
+/// ~0.15 % in frequency); the test prints +0.024 % pitch and −0.015 % bounce.
 #[test]
 fn ring_down_frequencies_match_modes() {
     let s = free_scene(UNDAMPED, "", 5.0, STIFF);
@@ -330,8 +344,10 @@ fn ring_down_frequencies_match_modes() {
 /// Undamped, flat road, 10 s at 1 ms: the suspension energy
 /// E = ½Mẏ² + ½J θ̇² + Σ (½ k d² + F₀ d) + M g y (d the deflection from equilibrium, F₀ the
 /// static load; the linear terms are the preload's and gravity's, which cancel to first
-/// order) stays within 2 % of its initial value (the issue's bound). The wheels stand still on
-/// the road and carry no kinetic energy worth counting (their rise is ~1e-5 m).
+/// order) stays within 2 % of its initial value: the bound for the engine's 1 ms symplectic
+/// step, which wanders by itself (docs/models.md: 0.78 % at 4 iterations, 1.55 % at 1). The
+/// wheels stand still on the road and carry no kinetic energy worth counting (their rise is
+/// ~1e-5 m).
 #[test]
 fn undamped_energy_is_conserved() {
     let s = free_scene(UNDAMPED, "", 10.0, STIFF);
@@ -354,8 +370,8 @@ fn log_scene(speed_kmh: f64, duration_s: f64, engine: &str) -> Scene {
 
 /// The 40 cm log at 20 km/h, rig drive (scenes/baja-log.toml as shipped): both wheels leave
 /// the ground for a long flight and the whole car is thrown several tenths of a metre
-/// (DESIGN.md measured 0.7-1 m). Bounds: each wheel is off the ground for over 0.2 s with a
-/// gap over 0.2 m, and the CG rises over 0.3 m.
+/// (docs/verdict.md: 1.09 m, the front wheel 0.9 s in the air). Bounds: each wheel is off
+/// the ground for over 0.2 s with a gap over 0.2 m, and the CG rises over 0.3 m.
 #[test]
 fn log_at_20_kmh_throws_the_car() {
     let s = Scene::load(scene_path("baja-log.toml")).unwrap();
@@ -425,15 +441,15 @@ fn torque_drive_says_whether_it_climbed() {
 /// - the run finishes, and the chassis is on the rig's path to within 0.12 mm at every
 ///   sample: the rig snaps it to the path every 64 steps, and between snaps each step rounds
 ///   its x, kept under 64 m from the moving origin, by at most half an ulp, 1.9 µm
-///   (64 × 1.9 µm = 0.12 mm; 56 µm measured);
+///   (64 × 1.9 µm = 0.12 mm; 56 µm printed, docs/models.md);
 /// - the ride 3.5 km down the road is the ride at the start: heave and pitch averaged over
 ///   10–20 s and over 120–130 s agree to 1 µm and 1 µrad (f32 resolves a 0.5 m height to
-///   0.06 µm; measured 0.1 µm and 0.1 µrad). Before, at this distance a position step of
+///   0.06 µm; printed 0.2 µm and 0.06 µrad). Before, at this distance a position step of
 ///   27.8 mm was rounded to 0.24 mm.
 ///
 /// (The car does not ride at its static height at 100 km/h: with 1 solver iteration a
 /// rolling wheel's spring settles 13 mm compressed, growing as v², 0.35 mm at 20 km/h, 90
-/// times less at 4 iterations. It is a steady offset, reported in the README.)
+/// times less at 4 iterations. It is a steady offset, docs/models.md, `solver_iterations`.)
 #[test]
 fn floating_origin_keeps_path_and_ride_3_6_km_down_the_road() {
     let s = scene(
@@ -612,10 +628,10 @@ fn divergence_names_time_and_body() {
 
 /// The cheapest settings measured that keep the accuracy above: 1 solver iteration
 /// (`[engine] solver_iterations = 1`, with Rapier's one stabilization pass), the
-/// configuration whose step cost is compared with MuJoCo's in the README. Measured here:
-/// free vibration 0.087 % / 0.058 % NRMSE, undamped energy within 1.55 % over 10 s (the 1 ms
-/// symplectic step's own wander; the spring's 0.1 % numerical damping share drains ~0.3 %),
-/// ring-down within 0.03 %. Without the stabilization pass friction is solved on the
+/// configuration whose step cost docs/performance.md compares with MuJoCo's. Measured
+/// (docs/models.md, and printed here): free vibration 0.087 % / 0.058 % NRMSE, undamped
+/// energy within 1.55 % over 10 s (the 1 ms symplectic step's own wander; the spring's 0.1 %
+/// numerical damping share drains ~0.3 %), ring-down within 0.03 %. Without the stabilization pass friction is solved on the
 /// position-correction velocities too, and the energy wanders 1.97 %, too near the bound to
 /// count as passing. The same bounds as the default-settings tests: free vibration within
 /// 1 % NRMSE of exp(A t) x0, ring-down frequencies within 1 % of `modes`, undamped energy

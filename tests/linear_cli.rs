@@ -26,7 +26,8 @@ fn linear_json_has_the_interface_keys_first_and_in_order() {
         ]
     );
     // Values: the paper's pulse at 1 ms; references in tests/linear_response.rs
-    // (DOP853 at rtol 1e-12: 0.066597 m, −0.109070 rad, 0.7097 s), within the 1 % acceptance.
+    // (DOP853 at rtol 1e-12: 0.066597 m, −0.109070 rad, 0.7097 s), within the 1 % bound held
+    // there.
     let close = |k: &str, expected: f64| {
         let got = v[k].as_f64().unwrap();
         assert!(((got - expected) / expected).abs() < 0.01, "{k}: {got}");
@@ -156,6 +157,6 @@ fn log_scene_runs_and_reports_the_rear_onset_from_the_envelope() {
     assert!((v["rear_input_onset_s"].as_f64().unwrap() - expected).abs() < 1e-9);
     assert_eq!(v["steps"], 3000);
     // The front wheel centre rises 2R = 0.4 m over the log: the body moves a lot (the
-    // linear model is far outside its validity here, see DESIGN.md) but finitely.
+    // linear model is far outside its validity here, see docs/verdict.md) but finitely.
     assert!(v["peak_heave_m"].as_f64().unwrap().abs() > 0.05);
 }

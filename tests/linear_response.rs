@@ -80,7 +80,7 @@ fn paper_pulse_matches_converged_reference_within_1_percent_at_1ms() {
         rel(r.peak_pitch_rad(), REF_PEAK_PITCH_RAD),
         rel(settle, REF_SETTLE_S),
     );
-    // The acceptance: 1 %. The budget (≈ 1.4e-3) is tighter and is what we expect.
+    // The bound: 1 %. The budget (≈ 1.4e-3) is tighter and is what we expect.
     for (name, e) in [("peak heave", eh), ("peak pitch", ep), ("settle", es)] {
         assert!(e < 0.01, "{name}: relative error {e}");
         assert!(

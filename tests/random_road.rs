@@ -41,7 +41,7 @@ fn psd_slope_and_level_match_the_class_within_10_percent_from_0_05_to_2_cycles_p
     // Estimated independently of the generator's amplitudes: the sampled heights' own FFT.
     // Error budget: the generator puts exactly G_d(n_i) at each harmonic, so the periodogram
     // differs from the class only by round-off (~1e-12) and by interpolation, of which there
-    // is none at the harmonics; 10 % is the acceptance, not the expected error.
+    // is none at the harmonics; 10 % is a loose bound, not the expected error.
     for (class_k, seed) in [(3u8, 7u64), (5, 123)] {
         let p = random::generate(class_k, 400.0, seed);
         let points: Vec<(f64, f64)> = periodogram(&p)

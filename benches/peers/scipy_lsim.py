@@ -7,8 +7,8 @@ exact half-sine pulse (A = 0.4 m, omega = 87.26 rad/s, start 0.5 s, rear lag 0.2
 lsim cannot take the input rate term B_c u' of the model out of the input, so the usual
 way is to feed u' as two more inputs, sampled: x = (q, q'), u_aug = (y_f, y_r, y_f', y_r'),
 B = [0; M^-1 (B_k, B_c)]. lsim holds all inputs first-order; the pulse's rate jumps at its
-start and end, which a sampled, linearly interpolated rate smears: this is the ~4 % error
-in peak heave the issue quotes. We report it against the DOP853 reference
+start and end, which a sampled, linearly interpolated rate smears: this is the +4.2 % error
+in peak heave of docs/models.md. We report it against the DOP853 reference
 (benches/peers/reference_pulse.py), and time lsim (median of repeats, inputs prepared
 beforehand, as the Rust bench times `simulate` on prepared inputs).
 
