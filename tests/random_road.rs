@@ -7,6 +7,7 @@
 #[macro_use]
 mod common;
 
+use common::halfcar;
 use halfcar::road::random::{self, class_psd_m3, fft_in_place};
 use halfcar::road::Shape;
 use halfcar::scene::Obstacle;
@@ -40,7 +41,7 @@ fn psd_slope_and_level_match_the_class_within_10_percent_from_0_05_to_2_cycles_p
     // Estimated independently of the generator's amplitudes: the sampled heights' own FFT.
     // Error budget: the generator puts exactly G_d(n_i) at each harmonic, so the periodogram
     // differs from the class only by round-off (~1e-12) and by interpolation, of which there
-    // is none at the harmonics; 10 % is the acceptance, not the expected error.
+    // is none at the harmonics; 10 % is a loose bound, not the expected error.
     for (class_k, seed) in [(3u8, 7u64), (5, 123)] {
         let p = random::generate(class_k, 400.0, seed);
         let points: Vec<(f64, f64)> = periodogram(&p)
@@ -305,10 +306,7 @@ fn bad_profile_files_name_the_file_the_line_and_the_fault() {
             assert!(msg.contains(&format!("line {l}")), "{msg}");
         }
         // The CLI exits 2 on it.
-        let out = std::process::Command::new(env!("CARGO_BIN_EXE_halfcar"))
-            .args(["modes", path.to_str().unwrap()])
-            .output()
-            .unwrap();
+        let out = halfcar(&["modes", path.to_str().unwrap()]);
         assert_eq!(out.status.code(), Some(2), "{msg}");
     }
     let path = profile_scene(
