@@ -179,3 +179,109 @@ fn step_count_over_the_limit() {
         &["3000000000 steps", "limit"],
     );
 }
+
+const TYRES: &str = include_str!("../scenes/baja-4dof.toml");
+
+fn edit_tyres(from: &str, to: &str) -> String {
+    assert!(
+        TYRES.contains(from),
+        "test setup: {from:?} not in the scene"
+    );
+    TYRES.replacen(from, to, 1)
+}
+
+/// The keys of a 4-DOF axle: each misfit names the axle, the keys and what to give instead.
+#[test]
+fn tyre_keys_that_do_not_fit() {
+    ok(&halfcar(&["modes", &scene_arg("baja-4dof.toml")]));
+    rejects(
+        &edit_tyres(
+            "unsprung_mass_kg = 8.0",
+            "unsprung_mass_kg = 8.0\nwheel_mass_kg = 2.0",
+        ),
+        &[
+            "[vehicle.front]",
+            "`wheel_mass_kg`",
+            "give only `unsprung_mass_kg`",
+        ],
+    );
+    rejects(
+        &edit_tyres("tyre_stiffness_n_per_m = 60000.0\n", ""),
+        &["[vehicle.front]", "also needs `tyre_stiffness_n_per_m`"],
+    );
+    rejects(
+        &edit_tyres(
+            "tyre_stiffness_n_per_m = 60000.0\n",
+            "tyre_stiffness_n_per_m = 9000.0\n",
+        ),
+        &["vehicle.front.tyre_stiffness_n_per_m", "9000", "equivalent"],
+    );
+    rejects(
+        &edit_tyres(
+            "unsprung_mass_kg = 11.0\ntyre_stiffness_n_per_m = 60000.0   # the same tyre; wheel hop at 14 Hz\ntyre_damping_ns_per_m = 50.0\n",
+            "",
+        ),
+        &["[vehicle.rear]", "no tyre keys", "[vehicle.front]"],
+    );
+    rejects(
+        &edit_tyres(
+            "stiffness_n_per_m = 9859.46",
+            "stiffness_n_per_m = 9859.46\nspring_stiffness_n_per_m = 12000.0",
+        ),
+        &["[vehicle.front]", "not both"],
+    );
+    rejects(
+        &edit_tyres(
+            "stiffness_n_per_m = 9859.46",
+            "stiffness_n_per_m = 9859.46\nmotion_ratio = 0.7",
+        ),
+        &["[vehicle.front]", "`motion_ratio`", "already at the wheel"],
+    );
+    rejects(
+        &edit_tyres(
+            "tyre_damping_ns_per_m = 50.0",
+            "tyre_damping_ns_per_m = -1.0",
+        ),
+        &["vehicle.front.tyre_damping_ns_per_m", ">= 0"],
+    );
+    rejects(
+        &edit(
+            "stiffness_n_per_m = 9859.46",
+            "spring_stiffness_n_per_m = 12000.0",
+        ),
+        &[
+            "[vehicle.front]",
+            "`spring_stiffness_n_per_m`",
+            "unsprung_mass_kg",
+        ],
+    );
+    rejects(
+        &edit("[run]", "[initial]\nfront_hub_m = 0.01\n[run]"),
+        &["initial.front_hub_m", "rigid wheel"],
+    );
+}
+
+/// A shock's spring and damper with a motion ratio are k·MR² and c·MR² at the wheel.
+#[test]
+fn a_motion_ratio_turns_the_shock_into_the_wheel_rate() {
+    let text = edit_tyres(
+        "stiffness_n_per_m = 9859.46\ndamping_ratio = 0.4           # = 571.44 N·s/m",
+        "spring_stiffness_n_per_m = 20000.0\ndamping_ns_per_m = 1000.0\nmotion_ratio = 0.7",
+    );
+    let (_dir, path) = temp_scene("mr.toml", &text);
+    let v = common::json(&halfcar(&["modes", path.to_str().unwrap(), "--json"]));
+    let front = &v["axles"]["front"];
+    let close = |a: &serde_json::Value, b: f64| (a.as_f64().unwrap() - b).abs() < 1e-9 * b;
+    assert!(
+        close(&front["stiffness_n_per_m"], 20000.0 * 0.49),
+        "{front}"
+    );
+    assert!(close(&front["damping_ns_per_m"], 1000.0 * 0.49), "{front}");
+    // Spring and tyre in series.
+    let k_eq = 9800.0 * 60000.0 / (9800.0 + 60000.0);
+    assert!(
+        close(&front["equivalent_stiffness_n_per_m"], k_eq),
+        "{front}"
+    );
+    assert_eq!(v["modes"].as_array().unwrap().len(), 4);
+}

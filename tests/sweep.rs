@@ -400,3 +400,29 @@ fn profile_files_resolve_beside_the_swept_scene() {
         .unwrap();
     assert_eq!(ok(&out).lines().count(), 3, "header + 2 points");
 }
+
+/// The 4-DOF car's keys sweep like any other: a tyre's stiffness, and the wheel rate in place
+/// of the equivalent stiffness (setting one removes the other).
+#[test]
+fn tyre_keys_sweep() {
+    let text = include_str!("../scenes/baja-4dof.toml")
+        .replace("duration_s = 3.0", "duration_s = 0.8")
+        .replace("speed_kmh = 20.0", "speed_kmh = 5.0");
+    let doc = SceneDocument::from_toml_str(text, Path::new("baja-4dof.toml")).unwrap();
+    let sweep = Sweep::new(
+        doc,
+        vec![
+            Axis::parse("vehicle.front.tyre_stiffness_n_per_m=40000,80000").unwrap(),
+            Axis::parse("vehicle.front.spring_stiffness_n_per_m=12000").unwrap(),
+        ],
+    )
+    .unwrap();
+    let soft = sweep.scene(0).unwrap();
+    let stiff = sweep.scene(1).unwrap();
+    let k_t = |s: &Scene| s.vehicle().front.tyre.unwrap().stiffness_n_per_m;
+    assert_eq!((k_t(&soft), k_t(&stiff)), (40000.0, 80000.0));
+    assert_eq!(soft.vehicle().front.stiffness_n_per_m, 12000.0);
+    let results = sweep.run(0..2, &CompareOptions::default(), &|| {});
+    let peak = results.metric("engine_peak_heave_m");
+    assert!(peak[0] != peak[1], "the tyre changes the ride: {peak:?}");
+}

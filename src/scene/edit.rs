@@ -2,7 +2,24 @@
 //! `obstacle.0.diameter_m`), as sweeps and programs do.
 
 /// Keys of which a table takes at most one: setting one removes the other.
-pub(crate) const EXCLUSIVE_KEYS: &[(&str, &str)] = &[("damping_ratio", "damping_ns_per_m")];
+const EXCLUSIVE_KEYS: &[(&str, &str)] = &[
+    ("damping_ratio", "damping_ns_per_m"),
+    ("stiffness_n_per_m", "spring_stiffness_n_per_m"),
+];
+
+/// The other key of an exclusive pair, at the same place as the dotted `key`
+/// (`vehicle.front.damping_ratio` → `vehicle.front.damping_ns_per_m`), if `key` is one.
+pub(crate) fn exclusive_sibling(key: &str) -> Option<String> {
+    let (stem, leaf) = key.rsplit_once('.').unwrap_or(("", key));
+    let other = EXCLUSIVE_KEYS
+        .iter()
+        .find_map(|&(a, b)| (leaf == a).then_some(b).or((leaf == b).then_some(a)))?;
+    Some(if stem.is_empty() {
+        other.to_string()
+    } else {
+        format!("{stem}.{other}")
+    })
+}
 
 /// A key that cannot be set.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -56,12 +73,8 @@ pub(crate) fn set_number(doc: &mut toml::Table, key: &str, value: f64) -> Result
         toml::Value::Float(value)
     };
     table.insert(leaf.to_string(), v);
-    for (a, b) in EXCLUSIVE_KEYS {
-        if leaf == *a {
-            table.remove(*b);
-        } else if leaf == *b {
-            table.remove(*a);
-        }
+    if let Some(other) = exclusive_sibling(leaf) {
+        table.remove(&other);
     }
     Ok(())
 }

@@ -30,8 +30,8 @@ pub mod spec;
 mod validate;
 
 pub use document::{EditedError, SceneDocument};
+pub(crate) use edit::exclusive_sibling;
 pub use edit::EditError;
-pub(crate) use edit::EXCLUSIVE_KEYS;
 pub use error::{LoadError, SceneError};
 pub use obstacle::Obstacle;
 pub use settings::{Drive, EngineSettings, InitialState, Run, WheelShape};

@@ -2,7 +2,7 @@
 //! every point validated before any run.
 
 use super::{Axis, SweepError, MAX_POINTS};
-use crate::scene::{EditedError, Scene, SceneDocument, SceneError, EXCLUSIVE_KEYS};
+use crate::scene::{exclusive_sibling, EditedError, Scene, SceneDocument, SceneError};
 use rayon::prelude::*;
 
 /// A grid of scene values over a base scene, validated at every point.
@@ -157,18 +157,12 @@ fn check_axes(axes: &[Axis]) -> Result<(), SweepError> {
         if axes[..i].iter().any(|b| b.key == a.key) {
             return Err(SweepError::DuplicateKey { key: a.key.clone() });
         }
-        for (x, y) in EXCLUSIVE_KEYS {
-            let sibling = |own: &str, other: &str| {
-                a.key.strip_suffix(own).map(|stem| format!("{stem}{other}"))
-            };
-            let other = sibling(x, y).or_else(|| sibling(y, x));
-            if let Some(other) = other {
-                if axes[..i].iter().any(|b| b.key == other) {
-                    return Err(SweepError::Conflict {
-                        a: other,
-                        b: a.key.clone(),
-                    });
-                }
+        if let Some(other) = exclusive_sibling(&a.key) {
+            if axes[..i].iter().any(|b| b.key == other) {
+                return Err(SweepError::Conflict {
+                    a: other,
+                    b: a.key.clone(),
+                });
             }
         }
     }
