@@ -87,6 +87,18 @@ pub const COLUMNS: &[Column] = &[
         if_diverged: f64::NAN,
         wall_time: true,
     },
+    // The linear model's own warnings of a car with tyres: intervals of a tyre force below 0
+    // and of a tyre deflection beyond the rim strike (0 for a rigid wheel).
+    Column::metric("linear_tyre_pull_count", |c| {
+        c.metrics.linear_tyre_pulls.len() as f64
+    }),
+    Column::metric("linear_rim_strike_count", |c| {
+        c.metrics.linear_rim_strikes.len() as f64
+    }),
+    // The smallest force of either tyre on the road in the engine, N.
+    Column::metric("engine_min_tyre_force_n", |c| {
+        c.engine.min_tyre_force_n[0].min(c.engine.min_tyre_force_n[1])
+    }),
 ];
 
 /// The names of [`COLUMNS`], in CSV order.
@@ -214,7 +226,8 @@ mod tests {
     use super::*;
     use crate::engine::EngineError;
 
-    /// The CSV's columns and their order are an output format: they must not move.
+    /// The CSV's columns and their order are an output format: they must not move (new ones
+    /// come at the end).
     #[test]
     fn columns_in_csv_order() {
         assert_eq!(
@@ -223,7 +236,8 @@ mod tests {
              engine_peak_heave_m,engine_peak_pitch_rad,linear_peak_heave_m,\
              linear_peak_pitch_rad,peak_heave_error_m,peak_pitch_error_rad,\
              engine_settle_time_s,linear_settle_time_s,max_pitch_deg,lift_off_count,\
-             lift_off_duration_s,max_lift_off_gap_m,linear_valid,diverged,steps,step_cost_us"
+             lift_off_duration_s,max_lift_off_gap_m,linear_valid,diverged,steps,step_cost_us,\
+             linear_tyre_pull_count,linear_rim_strike_count,engine_min_tyre_force_n"
         );
         assert_eq!(check_metric("steps"), Ok("steps"));
         assert!(
@@ -257,6 +271,7 @@ mod tests {
         results.to_table(false).write_csv(&mut csv).unwrap();
         let header = String::from_utf8(csv).unwrap();
         let header = header.lines().next().unwrap();
-        assert!(header.starts_with("k,nrmse_heave,") && header.ends_with(",diverged,steps"));
+        assert!(header.starts_with("k,nrmse_heave,") && header.contains(",diverged,steps,"));
+        assert!(!header.contains("step_cost_us"));
     }
 }
