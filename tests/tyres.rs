@@ -8,6 +8,9 @@
 //! Vehicle Dynamics*, §5); and the paper's 2-DOF modes (Matos et al., Table 1) in the limit
 //! of no unsprung mass and a rigid tyre.
 
+mod common;
+
+use common::{halfcar, json, ok, parse_csv, rel, scene_arg, scene_path, scene_text};
 use halfcar::compare::{compare, CompareOptions};
 use halfcar::engine::{self, EngineRun};
 use halfcar::linear::response::respond;
@@ -44,10 +47,6 @@ fn quarter_car_rad_s(ms: f64, mu: f64, ks: f64, kt: f64) -> [f64; 2] {
     let (a, b, c) = (ms * mu, -(ms * (ks + kt) + mu * ks), ks * kt);
     let d = (b * b - 4.0 * a * c).sqrt();
     [((-b - d) / (2.0 * a)).sqrt(), ((-b + d) / (2.0 * a)).sqrt()]
-}
-
-fn rel(a: f64, b: f64) -> f64 {
-    (a - b).abs() / b.abs()
 }
 
 #[test]
@@ -111,11 +110,7 @@ fn paper_with_tyres(unsprung_kg: f64, tyre_n_per_m: f64, rest: &str) -> Scene {
 
 #[test]
 fn without_unsprung_mass_and_with_a_rigid_tyre_the_paper_modes_return() {
-    let paper = Scene::load(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/scenes/baja-paper.toml"
-    ))
-    .unwrap();
+    let paper = Scene::load(scene_path("baja-paper.toml")).unwrap();
     let two = modes(paper.vehicle());
     // The equivalent stiffness makes spring and tyre in series exactly the paper's k: with no
     // unsprung mass the undamped body modes are the paper's whatever the tyre. A 1 g hub
@@ -151,11 +146,7 @@ fn without_unsprung_mass_and_with_a_rigid_tyre_the_paper_modes_return() {
 
 #[test]
 fn the_paper_car_with_tyres_keeps_the_papers_dampers() {
-    let s = Scene::load(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/scenes/baja-4dof.toml"
-    ))
-    .unwrap();
+    let s = Scene::load(scene_path("baja-4dof.toml")).unwrap();
     let v = s.vehicle();
     // Eq. 7 on the equivalent stiffness: the paper's c_f and c_r.
     assert!((v.front.damping_ns_per_m - 571.44).abs() < 0.01);
@@ -355,22 +346,14 @@ fn on_a_gentle_bump_the_engine_follows_the_4dof_linear_model() {
 
 /// scenes/baja-4dof.toml's car (8 / 11 kg unsprung, 60 kN/m tyres) with `rest`.
 fn paper_with_tyres_baja(rest: &str) -> Scene {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/scenes/baja-4dof.toml"
-    ))
-    .unwrap();
+    let text = scene_text("baja-4dof.toml");
     let car = &text[..text.find("[run]").unwrap()];
     Scene::from_toml_str(&format!("{car}{rest}"), Path::new("baja-4dof.toml")).unwrap()
 }
 
 #[test]
 fn over_the_log_the_linear_tyre_pulls_when_the_engine_wheel_lifts() {
-    let s = Scene::load(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/scenes/baja-4dof.toml"
-    ))
-    .unwrap();
+    let s = Scene::load(scene_path("baja-4dof.toml")).unwrap();
     let c = compare(&s, &CompareOptions::default()).unwrap();
     let m = &c.metrics;
     assert!(!m.linear_valid);
@@ -401,5 +384,68 @@ fn over_the_log_the_linear_tyre_pulls_when_the_engine_wheel_lifts() {
         (lift.start_s - zero).abs() < 0.010,
         "lift-off {} s, zero {zero} s",
         lift.start_s
+    );
+}
+
+/// Through the CLI: the CSVs of a car with tyres carry the tyre columns, the JSON the tyre
+/// extremes; a rigid wheel's CSV keeps its columns.
+#[test]
+fn the_cli_writes_the_tyre_columns() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("lin.csv");
+    let scene = scene_arg("baja-4dof.toml");
+    let v = json(&halfcar(&[
+        "linear",
+        &scene,
+        "--json",
+        "--csv",
+        csv.to_str().unwrap(),
+    ]));
+    let (names, rows) = parse_csv(&std::fs::read_to_string(&csv).unwrap());
+    for n in [
+        "front_hub_m",
+        "rear_tyre_deflection_m",
+        "front_tyre_force_n",
+    ] {
+        assert!(names.iter().any(|c| c == n), "{n} in {names:?}");
+    }
+    let force = names
+        .iter()
+        .position(|c| c == "front_tyre_force_n")
+        .unwrap();
+    let min = rows.iter().map(|r| r[force]).fold(f64::INFINITY, f64::min);
+    assert_eq!(v["min_tyre_force_n"]["front"].as_f64().unwrap(), min);
+    assert!(!v["tyre_pulls"].as_array().unwrap().is_empty());
+    let run = dir.path().join("run.csv");
+    let out = halfcar(&["run", &scene, "--json", "--csv", run.to_str().unwrap()]);
+    let v = json(&out);
+    assert!(v["max_tyre_deflection_m"]["front"].as_f64().unwrap() > 0.07);
+    assert!(v["min_tyre_force_n"]["rear"].as_f64().unwrap() >= 0.0);
+    let (names, _) = parse_csv(&std::fs::read_to_string(&run).unwrap());
+    for n in [
+        "front_hub_rise_m",
+        "rear_tyre_deflection_m",
+        "rear_tyre_force_n",
+    ] {
+        assert!(names.iter().any(|c| c == n), "{n} in {names:?}");
+    }
+    let text = ok(&halfcar(&["modes", &scene]));
+    assert!(
+        text.contains("front_wheel_hop") && text.contains("rear_wheel_hop"),
+        "{text}"
+    );
+    let rigid = dir.path().join("rigid.csv");
+    ok(&halfcar(&[
+        "run",
+        &scene_arg("gentle-bump.toml"),
+        "--csv",
+        rigid.to_str().unwrap(),
+    ]));
+    let (names, _) = parse_csv(&std::fs::read_to_string(&rigid).unwrap());
+    assert!(
+        !names
+            .iter()
+            .any(|c| c.contains("tyre") || c.contains("hub")),
+        "{names:?}"
     );
 }

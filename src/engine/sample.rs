@@ -212,6 +212,7 @@ impl EngineRun {
                     format!("{n}_tyre_deflection_m"),
                     w.tyre_deflection_m.clone(),
                 );
+                t.push(format!("{n}_tyre_force_n"), w.tyre_force_n.clone());
             }
             t.push(format!("{n}_normal_force_n"), w.normal_force_n.clone());
         }
