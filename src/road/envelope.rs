@@ -42,6 +42,7 @@
 //! over: the rise jumps where the wheel meets the wall's face, and the slope there is reported
 //! as 0. The linear model has no meaning there anyway; the engine model shows what happens.
 
+use super::index::ProfileIndex;
 use super::Shape;
 
 /// Grid points over the wheel's span 2r used to bracket smooth maxima.
@@ -60,14 +61,12 @@ pub enum EnvelopeError {
 pub struct Envelope {
     /// Wheel radius r, m.
     radius_m: f64,
-    /// Profile shapes (everything but circles).
-    profile: Vec<Shape>,
+    /// Profile shapes (everything but circles), indexed along the track.
+    profile: ProfileIndex,
     /// Logs: (centre s, radius), m.
     circles: Vec<(f64, f64)>,
     /// Breakpoints of the profile (jumps and kinks), m, sorted.
     breakpoints: Vec<f64>,
-    /// Where the profile varies: each shape's extent, m.
-    extents: Vec<(f64, f64)>,
 }
 
 /// The wheel-centre rise at one position and the support that holds it.
@@ -91,7 +90,6 @@ impl Envelope {
         let mut profile = Vec::new();
         let mut circles = Vec::new();
         let mut breakpoints = Vec::new();
-        let mut extents = Vec::new();
         for shape in shapes {
             match *shape {
                 Shape::Circle {
@@ -104,7 +102,6 @@ impl Envelope {
                     if b != a {
                         breakpoints.push(b);
                     }
-                    extents.push((a, b));
                     profile.push(shape.clone());
                 }
             }
@@ -113,10 +110,9 @@ impl Envelope {
         breakpoints.dedup();
         Ok(Envelope {
             radius_m: wheel_radius_m,
-            profile,
+            profile: ProfileIndex::new(profile),
             circles,
             breakpoints,
-            extents,
         })
     }
 
@@ -153,18 +149,26 @@ impl Envelope {
         best
     }
 
-    /// Height of the profile (all shapes but logs) at `u`, m.
-    fn profile_height(&self, u: f64) -> f64 {
-        self.profile.iter().map(|s| s.height_m(u)).sum()
+    /// Height of the profile (all shapes but logs) at `u`, m, summing the shapes `near` (a
+    /// superset of those non-zero at `u`, in the road's order).
+    fn profile_height(&self, near: &[usize], u: f64) -> f64 {
+        let shapes = self.profile.shapes();
+        let h: f64 = near.iter().map(|&i| shapes[i].height_m(u)).sum();
+        if h == 0.0 {
+            0.0
+        } else {
+            h
+        }
     }
 
-    /// The profile's highest value at `u` counting both sides of any jump there, m.
-    fn profile_upper(&self, u: f64) -> f64 {
+    /// The profile's highest value at `u` counting both sides of any jump there, m (the
+    /// shapes `near` as in [`Envelope::profile_height`], for u and its one-sided limits).
+    fn profile_upper(&self, near: &[usize], u: f64) -> f64 {
         let eps = 1e-9 * u.abs().max(1.0);
         let mut left = 0.0;
         let mut mid = 0.0;
         let mut right = 0.0;
-        for s in &self.profile {
+        for s in near.iter().map(|&i| &self.profile.shapes()[i]) {
             let h = s.height_m(u);
             mid += h;
             match s {
@@ -204,18 +208,20 @@ impl Envelope {
     fn profile_support(&self, x: f64) -> Support {
         let r = self.radius_m;
         let (lo, hi) = (x - r, x + r);
-        let flat = Support {
-            rise_m: self.profile_height(x),
-            slope: 0.0,
-            contact_s_m: x,
-        };
         // Outside every shape's varying part (grown by the wheel) the profile is constant.
-        if !self.extents.iter().any(|&(a, b)| b >= lo && a <= hi) {
-            return flat;
+        if !self.profile.varies_within(lo, hi) {
+            let here = self.profile.contributing(x, x);
+            return Support {
+                rise_m: self.profile_height(&here, x),
+                slope: 0.0,
+                contact_s_m: x,
+            };
         }
-        let g = |u: f64| self.profile_height(u) - self.sag(x - u);
+        let eps = 1e-9 * lo.abs().max(hi.abs()).max(1.0);
+        let near = self.profile.contributing(lo - eps, hi + eps);
+        let g = |u: f64| self.profile_height(&near, u) - self.sag(x - u);
         let mut best = Support {
-            rise_m: self.profile_upper(x),
+            rise_m: self.profile_upper(&near, x),
             slope: 0.0,
             contact_s_m: x,
         };
@@ -228,10 +234,9 @@ impl Envelope {
                 };
             }
         };
-        for &b in &self.breakpoints {
-            if b >= lo && b <= hi {
-                consider(b, self.profile_upper(b) - self.sag(x - b), &mut best);
-            }
+        let first = self.breakpoints.partition_point(|&b| b < lo);
+        for &b in self.breakpoints[first..].iter().take_while(|&&b| b <= hi) {
+            consider(b, self.profile_upper(&near, b) - self.sag(x - b), &mut best);
         }
         // Grid, then golden-section refinement of every grid local maximum.
         let n = GRID_POINTS;
@@ -272,12 +277,22 @@ impl Envelope {
             return Some(from_s_m);
         }
         let step = self.radius_m / 512.0;
+        let (first, last) = self.support_span_s_m()?;
         let mut a = from_s_m;
+        // Far before the first shape the rise is zero: start the scan a step before it.
+        if first - a > 1e6 * step {
+            a = first - step;
+        }
+        let to_s_m = to_s_m.min(last);
         while a < to_s_m {
             let b = (a + step).min(to_s_m);
             if self.rise_m(b) != 0.0 {
                 let (mut lo, mut hi) = (a, b);
-                while hi - lo > 1e-12 * hi.abs().max(1.0) {
+                // Relative to the position, and at most 200 halvings (below f64 spacing).
+                for _ in 0..200 {
+                    if hi - lo <= 1e-12 * hi.abs().max(1.0) {
+                        break;
+                    }
                     let mid = 0.5 * (lo + hi);
                     if self.rise_m(mid) != 0.0 {
                         hi = mid;
@@ -293,13 +308,40 @@ impl Envelope {
     }
 }
 
-/// Golden-section search for the maximum of `f` on [a, b], to a bracket of `tol`.
+impl Envelope {
+    /// Where the rise can be non-zero, m: from the first shape's start less the wheel's reach
+    /// to the last shape's end plus it; `None` for a flat road.
+    fn support_span_s_m(&self) -> Option<(f64, f64)> {
+        let r = self.radius_m;
+        let profile = self.profile.span_s_m().map(|(a, b)| (a - r, b + r));
+        let circles = self
+            .circles
+            .iter()
+            .map(|&(c, big_r)| (c - big_r - r, c + big_r + r));
+        profile
+            .into_iter()
+            .chain(circles)
+            .reduce(|x, y| (x.0.min(y.0), x.1.max(y.1)))
+    }
+}
+
+/// Most golden-section steps: each shrinks the bracket by 0.618, so 200 take any bracket
+/// below the f64 spacing of its ends.
+const MAX_GOLDEN_STEPS: usize = 200;
+
+/// Golden-section search for the maximum of `f` on [a, b], to a bracket of `tol` or of a few
+/// f64 spacings of its ends, whichever is larger (far down the road an absolute `tol` can be
+/// finer than f64 resolves), and at most [`MAX_GOLDEN_STEPS`] steps.
 fn golden_max(f: &impl Fn(f64) -> f64, mut a: f64, mut b: f64, tol: f64) -> (f64, f64) {
     const INV_PHI: f64 = 0.618_033_988_749_894_8;
+    let tol = tol.max(4.0 * f64::EPSILON * a.abs().max(b.abs()));
     let mut c = b - INV_PHI * (b - a);
     let mut d = a + INV_PHI * (b - a);
     let (mut fc, mut fd) = (f(c), f(d));
-    while b - a > tol {
+    for _ in 0..MAX_GOLDEN_STEPS {
+        if b - a <= tol {
+            break;
+        }
         if fc >= fd {
             b = d;
             d = c;

@@ -7,6 +7,7 @@
 //! scene module turns obstacles into shapes.
 
 pub mod envelope;
+mod index;
 pub mod profile;
 pub mod random;
 
