@@ -62,7 +62,8 @@ fn bench(c: &mut Criterion) {
             .expect("valid inputs")
         })
     });
-    let d = Discretization::new(scene.vehicle(), scene.run().timestep_s);
+    let d = Discretization::new(scene.vehicle(), scene.run().timestep_s)
+        .expect("the paper car discretizes");
     g.bench_function("recurrence_only", |b| {
         b.iter(|| {
             let (uf, ur) = (black_box(&inputs.front_m), black_box(&inputs.rear_m));

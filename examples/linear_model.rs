@@ -13,7 +13,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let scene = Scene::load(&path)?;
     println!("{}", scene.name());
 
-    let modes = modes(scene.vehicle());
+    let modes = modes(scene.vehicle()).unwrap();
     for m in &modes {
         println!(
             "{:?}: {:.3} Hz undamped, {:.3} Hz damped at ζ = {:.3}, node {:.3} m from the CG",

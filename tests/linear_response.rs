@@ -177,7 +177,7 @@ fn pulse_inputs_are_the_papers_half_sine_rear_delayed() {
 /// damped eigenpairs (λ, (φ, λφ)) of the pencil λ²M + λC + K, coefficients from x(0).
 fn modal_solution(v: &Vehicle, x0: Vector4<f64>, t: f64) -> [f64; 6] {
     let m = Matrices::new(v);
-    let modes = damped_modes(&m);
+    let modes = damped_modes(&m).unwrap();
     assert_eq!(
         modes.len(),
         2,
@@ -307,7 +307,7 @@ fn static_gain_constant_road_height_gives_heave_h_without_pitch() {
 #[test]
 fn frf_heave_at_zero_hz_is_one_and_pitch_zero() {
     let v = paper_vehicle();
-    let t = transfer(&v, 0.2408, 0.0);
+    let t = transfer(&v, 0.2408, 0.0).unwrap();
     assert!(
         (t.heave - Complex::new(1.0, 0.0)).norm() < 1e-12,
         "{}",
@@ -316,7 +316,7 @@ fn frf_heave_at_zero_hz_is_one_and_pitch_zero() {
     assert!(t.pitch.norm() < 1e-12);
     assert_eq!(t.seat_acceleration, Complex::new(0.0, 0.0));
     // Just above zero it tends to 1 continuously.
-    let t = transfer(&v, 0.2408, 1e-4);
+    let t = transfer(&v, 0.2408, 1e-4).unwrap();
     assert!((t.heave.norm() - 1.0).abs() < 1e-6);
 }
 
@@ -340,7 +340,7 @@ fn frf_agrees_with_time_response_in_steady_state() {
         t_s: t.clone(),
     };
     let r = simulate(v, &inputs, &InitialState::default(), dt).unwrap();
-    let h = frf(v, delay, &[f]).points[0];
+    let h = frf(v, delay, &[f]).unwrap().points[0];
     // From 15 s on the transients are gone (decayed by e^{-4.6·15}).
     let mut worst = 0.0f64;
     for (k, &tk) in t.iter().enumerate().skip(15000) {
@@ -373,7 +373,7 @@ fn frf_shows_wheelbase_notches() {
             "notch {n} vs {expected}"
         );
     }
-    let same_time = frf(v, 0.0, &f);
+    let same_time = frf(v, 0.0, &f).unwrap();
     assert!(halfcar::linear::frf::notches_hz(&f, &same_time.pitch_gain_rad_per_m()).is_empty());
 }
 

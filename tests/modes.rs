@@ -44,7 +44,7 @@ fn vehicle(m: f64, j: f64, front: Axle, rear: Axle) -> Vehicle {
 #[test]
 fn paper_table_1_modes() {
     let scene = Scene::load(scene_path("baja-paper.toml")).unwrap();
-    let m = modes(scene.vehicle());
+    let m = modes(scene.vehicle()).unwrap();
     assert_eq!(m[0].kind, ModeKind::Pitch);
     assert_eq!(m[1].kind, ModeKind::Bounce);
     assert!((m[0].frequency_hz - 2.023).abs() < 0.0005, "{m:?}");
@@ -83,7 +83,7 @@ fn rao_example_5_3_automobile() {
         axle(1.0, 18_000.0, 0.0),
         axle(1.5, 22_000.0, 0.0),
     );
-    let m = modes(&v);
+    let m = modes(&v).unwrap();
     assert!(rel(m[0].omega_rad_s, 5.8593) < 1e-4, "{}", m[0].omega_rad_s);
     assert!(rel(m[1].omega_rad_s, 9.4341) < 1e-4, "{}", m[1].omega_rad_s);
     // Rao measures θ the other way, so his ratios carry the other sign. In our axes the
@@ -110,7 +110,7 @@ fn gillespie_uncoupled_case() {
     let (lf, lr, kf, cf) = (1.2, 0.8, 20_000.0, 1_500.0);
     let (kr, cr) = (kf * lf / lr, cf * lf / lr);
     let v = vehicle(m, j, axle(lf, kf, cf), axle(lr, kr, cr));
-    let modes = modes(&v);
+    let modes = modes(&v).unwrap();
     let bounce = modes.iter().find(|x| x.kind == ModeKind::Bounce).unwrap();
     let pitch = modes.iter().find(|x| x.kind == ModeKind::Pitch).unwrap();
     let wb = ((kf + kr) / m).sqrt();
@@ -155,21 +155,21 @@ proptest! {
         for mat in [m.mass, m.damping, m.stiffness] {
             prop_assert!((mat - mat.transpose()).norm() <= 1e-12 * mat.norm());
         }
-        let (omega2, shapes) = undamped_eigen(&m);
+        let (omega2, shapes) = undamped_eigen(&m).unwrap();
         prop_assert!(omega2[0] > 0.0 && omega2[1] >= omega2[0]);
         let modal_mass = shapes.transpose() * m.mass * shapes;
         prop_assert!((modal_mass - nalgebra::Matrix2::identity()).norm() < 1e-9);
         let modal_k = shapes.transpose() * m.stiffness * shapes;
         prop_assert!(modal_k[(0, 1)].abs() < 1e-9 * modal_k.norm());
-        for d in damped_modes(&m) {
+        for d in damped_modes(&m).unwrap() {
             if v.front.damping_ns_per_m + v.rear.damping_ns_per_m > 1.0 {
                 prop_assert!(d.eigenvalue.re < 0.0, "unstable {:?}", d.eigenvalue);
             } else {
                 prop_assert!(d.eigenvalue.re <= 1e-9);
             }
         }
-        let a = modes(&v);
-        let b = modes(&v.mirrored());
+        let a = modes(&v).unwrap();
+        let b = modes(&v.mirrored()).unwrap();
         for (x, y) in a.iter().zip(&b) {
             prop_assert!(rel(x.frequency_hz, y.frequency_hz) < 1e-9);
             prop_assert_eq!(x.kind, y.kind);

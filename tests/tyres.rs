@@ -72,7 +72,7 @@ fn barton_fieldhouse_quarter_car_from_a_half_car_of_dynamic_index_one() {
     assert!(rel(front[1], 68.709) < 1e-5, "{}", front[1]);
     let mut expected = vec![front[0], front[1], rear[0], rear[1]];
     expected.sort_by(f64::total_cmp);
-    let m = modes(s.vehicle());
+    let m = modes(s.vehicle()).unwrap();
     assert_eq!(m.len(), 4);
     for (mode, want) in m.iter().zip(&expected) {
         // Exact to round-off: the eigenproblem of the split car is the quarter cars'.
@@ -111,12 +111,12 @@ fn paper_with_tyres(unsprung_kg: f64, tyre_n_per_m: f64, rest: &str) -> Scene {
 #[test]
 fn without_unsprung_mass_and_with_a_rigid_tyre_the_paper_modes_return() {
     let paper = Scene::load(scene_path("baja-paper.toml")).unwrap();
-    let two = modes(paper.vehicle());
+    let two = modes(paper.vehicle()).unwrap();
     // The equivalent stiffness makes spring and tyre in series exactly the paper's k: with no
     // unsprung mass the undamped body modes are the paper's whatever the tyre. A 1 g hub
     // moves them by about m_u/M.
     let s = paper_with_tyres(1e-3, 1e5, REST);
-    let four = modes(s.vehicle());
+    let four = modes(s.vehicle()).unwrap();
     for kind in [ModeKind::Pitch, ModeKind::Bounce] {
         let a = two.iter().find(|m| m.kind == kind).unwrap();
         let b = four.iter().find(|m| m.kind == kind).unwrap();
@@ -128,7 +128,7 @@ fn without_unsprung_mass_and_with_a_rigid_tyre_the_paper_modes_return() {
     // error of order k/k_t.
     for kt in [1e6, 1e8] {
         let s = paper_with_tyres(1e-3, kt, REST);
-        let four = modes(s.vehicle());
+        let four = modes(s.vehicle()).unwrap();
         for kind in [ModeKind::Pitch, ModeKind::Bounce] {
             let a = two.iter().find(|m| m.kind == kind).unwrap();
             let b = four.iter().find(|m| m.kind == kind).unwrap();
@@ -157,7 +157,7 @@ fn the_paper_car_with_tyres_keeps_the_papers_dampers() {
         let k_eq = [9859.46, 18402.70][axle as usize];
         assert!(rel(a.equivalent_stiffness_n_per_m(), k_eq) < 1e-12);
     }
-    let m = modes(v);
+    let m = modes(v).unwrap();
     let hop: Vec<&Mode> = m.iter().filter(|m| !m.kind.is_body()).collect();
     assert_eq!(hop.len(), 2);
     for h in hop {
@@ -195,6 +195,7 @@ fn ring_down(run: &EngineRun, v: &Vehicle) -> Vec<(Mode, f64, f64)> {
         v.rear.tyre.unwrap().unsprung_mass_kg,
     ];
     modes(v)
+        .unwrap()
         .into_iter()
         .filter_map(|mode| {
             let eta: Vec<f64> = (0..run.t_s.len())

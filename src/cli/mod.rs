@@ -71,6 +71,7 @@ pub fn run() -> i32 {
 fn exit_code(e: &anyhow::Error) -> i32 {
     if e.downcast_ref::<halfcar::scene::LoadError>().is_some()
         || e.downcast_ref::<UsageError>().is_some()
+        || unsolvable(e)
     {
         2
     } else if diverged(e) {
@@ -78,6 +79,14 @@ fn exit_code(e: &anyhow::Error) -> i32 {
     } else {
         1
     }
+}
+
+/// Whether the linear model cannot be solved for the scene's values (bad input, exit 2).
+fn unsolvable(e: &anyhow::Error) -> bool {
+    use halfcar::linear::response::ResponseError;
+    use halfcar::linear::LinearError;
+    e.downcast_ref::<LinearError>().is_some()
+        || matches!(e.downcast_ref(), Some(ResponseError::Linear(_)))
 }
 
 /// Whether the error is the engine's divergence, however it reached the command.

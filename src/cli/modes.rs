@@ -20,7 +20,7 @@ pub struct Args {
 pub fn run(args: Args) -> Result<()> {
     let scene = Scene::load(&args.scene)?;
     let v = scene.vehicle();
-    let modes = modes(v);
+    let modes = modes(v)?;
     let criteria = criteria::evaluate(v, &modes);
     if args.json {
         super::print_json(&json!({

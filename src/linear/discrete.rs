@@ -20,6 +20,7 @@
 
 use super::dims::{Exponential, Size};
 use super::model::{HalfCarMatrices, Matrices, Matrices4};
+use super::LinearError;
 use crate::vehicle::Vehicle;
 use nalgebra::SMatrix;
 
@@ -47,7 +48,7 @@ pub type Discretization4 = DiscreteModel<4, 8>;
 impl<const N: usize, const S: usize> DiscreteModel<N, S> {
     /// The exact discretization of matrices `m` at `timestep_s` (> 0), from the exponential
     /// of the augmented matrix [A·h B·h 0; 0 0 I; 0 0 0] of size `A` = S + 4.
-    pub fn of<const A: usize>(m: &HalfCarMatrices<N>, timestep_s: f64) -> Self
+    pub fn of<const A: usize>(m: &HalfCarMatrices<N>, timestep_s: f64) -> Result<Self, LinearError>
     where
         Size: Exponential<A>,
     {
@@ -69,17 +70,17 @@ impl<const N: usize, const S: usize> DiscreteModel<N, S> {
         aug.fixed_view_mut::<S, 2>(0, S).copy_from(&(b * h));
         aug[(S, S + 2)] = 1.0;
         aug[(S + 1, S + 3)] = 1.0;
-        let e = Size::exp(aug);
+        let e = Size::exp(aug).ok_or(LinearError::Exponential { timestep_s })?;
         let phi: SMatrix<f64, S, S> = e.fixed_view::<S, S>(0, 0).into();
         let gamma1: SMatrix<f64, S, 2> = e.fixed_view::<S, 2>(0, S).into();
         let gamma2: SMatrix<f64, S, 2> = e.fixed_view::<S, 2>(0, S + 2).into();
-        DiscreteModel {
+        Ok(DiscreteModel {
             timestep_s,
             phi,
             g0: gamma1 - gamma2,
             g1: gamma2,
             rate_feedthrough,
-        }
+        })
     }
 
     /// The transformed initial state z₀ = (q₀, q̇₀ − M⁻¹B_c u₀).
@@ -134,7 +135,7 @@ fn pairwise_dot<const S: usize>(a: &[f64; S], b: &[f64; S]) -> f64 {
 
 impl Discretization {
     /// The exact discretization of the paper's car at `timestep_s` (> 0).
-    pub fn new(vehicle: &Vehicle, timestep_s: f64) -> Discretization {
+    pub fn new(vehicle: &Vehicle, timestep_s: f64) -> Result<Discretization, LinearError> {
         Self::of::<8>(&Matrices::new(vehicle), timestep_s)
     }
 }
@@ -142,7 +143,7 @@ impl Discretization {
 impl Discretization4 {
     /// The exact discretization of a car with tyres at `timestep_s` (> 0); `None` without
     /// tyres.
-    pub fn new(vehicle: &Vehicle, timestep_s: f64) -> Option<Discretization4> {
+    pub fn new(vehicle: &Vehicle, timestep_s: f64) -> Option<Result<Discretization4, LinearError>> {
         Some(Self::of::<12>(&Matrices4::new(vehicle)?, timestep_s))
     }
 }

@@ -30,6 +30,8 @@ pub const DEFAULT_MIN_HZ: f64 = 0.1;
 pub const DEFAULT_MAX_HZ: f64 = 30.0;
 /// Default number of log-spaced points.
 pub const DEFAULT_POINTS: usize = 200;
+/// Most points of one frequency response (its table is a few MB).
+pub const MAX_POINTS: usize = 100_000;
 
 /// An error of the frequency response.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -45,6 +47,15 @@ pub enum FrfError {
     /// Fewer than two points.
     #[error("{0} frequency points: at least 2 are needed")]
     TooFewPoints(usize),
+    /// More points than [`MAX_POINTS`].
+    #[error("{0} frequency points: at most {MAX_POINTS}")]
+    TooManyPoints(usize),
+    /// K − ω²M + jωC is singular at a frequency (an undamped resonance hit exactly).
+    #[error("the response is unbounded at {frequency_hz} Hz (an undamped resonance): choose other frequencies")]
+    Singular {
+        /// The frequency, Hz.
+        frequency_hz: f64,
+    },
     /// At zero speed the wheelbase delay is undefined.
     #[error("the scene speed is 0 km/h: the wheelbase delay L/V is undefined, give a speed > 0")]
     ZeroSpeed,
@@ -81,17 +92,18 @@ impl Model {
         )
     }
 
-    fn transfer(&self, v: &Vehicle, delay_s: f64, frequency_hz: f64) -> Transfer {
+    fn transfer(&self, v: &Vehicle, delay_s: f64, frequency_hz: f64) -> Result<Transfer, FrfError> {
         match self {
             Model::Rigid(m) => transfer_with(m, v, delay_s, frequency_hz),
             Model::Tyred(m) => transfer_with(m, v, delay_s, frequency_hz),
         }
+        .ok_or(FrfError::Singular { frequency_hz })
     }
 }
 
 /// The transfer of `vehicle` at `frequency_hz` (≥ 0) with the rear input `delay_s` behind the
 /// front.
-pub fn transfer(vehicle: &Vehicle, delay_s: f64, frequency_hz: f64) -> Transfer {
+pub fn transfer(vehicle: &Vehicle, delay_s: f64, frequency_hz: f64) -> Result<Transfer, FrfError> {
     Model::of(vehicle).transfer(vehicle, delay_s, frequency_hz)
 }
 
@@ -100,7 +112,7 @@ fn transfer_with<const N: usize>(
     v: &Vehicle,
     delay_s: f64,
     frequency_hz: f64,
-) -> Transfer
+) -> Option<Transfer>
 where
     Size: ComplexSolve<N>,
 {
@@ -115,8 +127,7 @@ where
         Complex::new(1.0, 0.0),
         Complex::from_polar(1.0, -w * delay_s),
     );
-    let q = Size::solve(dynamic, input * wheels)
-        .expect("K − ω²M + jωC is regular for a damped or stiff half car");
+    let q = Size::solve(dynamic, input * wheels)?;
     let jw = Complex::new(0.0, w);
     let per_axle = |i: usize| {
         let id = AxleId::BOTH[i];
@@ -139,14 +150,14 @@ where
         }
     };
     let (front, rear) = (per_axle(0), per_axle(1));
-    Transfer {
+    Some(Transfer {
         frequency_hz,
         heave: q[0],
         pitch: q[1],
         seat_acceleration: (q[0] + q[1] * v.seat_x_m) * (-w * w),
         travel: [front.0, rear.0],
         tyre_load: [front.1, rear.1],
-    }
+    })
 }
 
 /// The frequency response over a set of frequencies.
@@ -166,6 +177,9 @@ pub fn log_space(min_hz: f64, max_hz: f64, points: usize) -> Result<Vec<f64>, Fr
     if points < 2 {
         return Err(FrfError::TooFewPoints(points));
     }
+    if points > MAX_POINTS {
+        return Err(FrfError::TooManyPoints(points));
+    }
     let ratio = (max_hz / min_hz).ln();
     Ok((0..points)
         .map(|i| {
@@ -180,15 +194,19 @@ pub fn log_space(min_hz: f64, max_hz: f64, points: usize) -> Result<Vec<f64>, Fr
 
 /// The frequency response of `vehicle` at `frequencies_hz` with the rear input `delay_s`
 /// behind the front.
-pub fn frf(vehicle: &Vehicle, delay_s: f64, frequencies_hz: &[f64]) -> FrequencyResponse {
+pub fn frf(
+    vehicle: &Vehicle,
+    delay_s: f64,
+    frequencies_hz: &[f64],
+) -> Result<FrequencyResponse, FrfError> {
     let m = Model::of(vehicle);
-    FrequencyResponse {
+    Ok(FrequencyResponse {
         delay_s,
         points: frequencies_hz
             .iter()
             .map(|&f| m.transfer(vehicle, delay_s, f))
-            .collect(),
-    }
+            .collect::<Result<_, _>>()?,
+    })
 }
 
 /// The frequency response of a scene's vehicle at the scene's speed (delay = wheelbase / V),
@@ -204,7 +222,7 @@ pub fn frf_scene(
         return Err(FrfError::ZeroSpeed);
     }
     let f = log_space(min_hz, max_hz, points)?;
-    Ok(frf(&scene.vehicle, scene.vehicle.wheelbase_m() / v, &f))
+    frf(&scene.vehicle, scene.vehicle.wheelbase_m() / v, &f)
 }
 
 fn phase_deg(c: Complex<f64>) -> f64 {

@@ -3,6 +3,7 @@
 
 use super::dims::{Eigenvalues, Size, SymmetricEigen};
 use super::model::{HalfCarMatrices, Matrices, Matrices4};
+use super::LinearError;
 use crate::vehicle::Vehicle;
 use nalgebra::{Complex, SMatrix, SVector};
 use serde::Serialize;
@@ -72,7 +73,7 @@ pub struct Mode {
 /// M^{-1/2} K M^{-1/2}. Returns (ω² ascending, M-normalized shapes as columns).
 pub fn undamped_eigen<const N: usize>(
     m: &HalfCarMatrices<N>,
-) -> (SVector<f64, N>, SMatrix<f64, N, N>)
+) -> Result<(SVector<f64, N>, SMatrix<f64, N, N>), LinearError>
 where
     Size: SymmetricEigen<N>,
 {
@@ -85,7 +86,9 @@ where
     });
     let sym = m_half_inv * m.stiffness * m_half_inv;
     let sym = (sym + sym.transpose()) * 0.5;
-    let (eigenvalues, eigenvectors) = Size::symmetric_eigen(sym);
+    let (eigenvalues, eigenvectors) = Size::symmetric_eigen(sym).ok_or(LinearError::Eigen {
+        what: "undamped modes",
+    })?;
     let mut order: [usize; N] = std::array::from_fn(|i| i);
     order.sort_by(|&a, &b| eigenvalues[a].total_cmp(&eigenvalues[b]));
     let values = SVector::from_fn(|i, _| eigenvalues[order[i]]);
@@ -97,7 +100,7 @@ where
         }
         shapes.set_column(col, &v);
     }
-    (values, shapes)
+    Ok((values, shapes))
 }
 
 /// The component whose sign fixes a shape's sign: the pitch (or the heave when the pitch is
@@ -166,11 +169,15 @@ fn null_vector<const N: usize>(q: &SMatrix<Complex<f64>, N, N>) -> Vec<Complex<f
 
 /// Roots of det(λ²M + λC + K) = 0, the damped modes, one per conjugate pair (Im λ >= 0),
 /// sorted by |λ|. Overdamped pairs give two real roots; both are returned.
-pub fn damped_modes_of<const N: usize, const S: usize>(m: &HalfCarMatrices<N>) -> Vec<DampedMode>
+pub fn damped_modes_of<const N: usize, const S: usize>(
+    m: &HalfCarMatrices<N>,
+) -> Result<Vec<DampedMode>, LinearError>
 where
     Size: Eigenvalues<S>,
 {
-    let eigenvalues = Size::eigenvalues(m.state_matrix_of::<S>());
+    let eigenvalues = Size::eigenvalues(m.state_matrix_of::<S>()).ok_or(LinearError::Eigen {
+        what: "damped modes",
+    })?;
     let mut modes: Vec<DampedMode> = eigenvalues
         .iter()
         .filter(|l| l.im >= -1e-12)
@@ -183,11 +190,11 @@ where
         })
         .collect();
     modes.sort_by(|a, b| a.natural_rad_s().total_cmp(&b.natural_rad_s()));
-    modes
+    Ok(modes)
 }
 
 /// The damped modes of the paper's 2-DOF car.
-pub fn damped_modes(m: &Matrices) -> Vec<DampedMode> {
+pub fn damped_modes(m: &Matrices) -> Result<Vec<DampedMode>, LinearError> {
     damped_modes_of::<2, 4>(m)
 }
 
@@ -252,12 +259,15 @@ fn energy_share<const N: usize>(m: &HalfCarMatrices<N>, v: &[f64]) -> [f64; 3] {
 
 /// The modes of a car given its matrices: sorted by undamped frequency, each paired with the
 /// damped mode whose shape it resembles most.
-fn modes_of<const N: usize, const S: usize>(m: &HalfCarMatrices<N>, v: &Vehicle) -> Vec<Mode>
+fn modes_of<const N: usize, const S: usize>(
+    m: &HalfCarMatrices<N>,
+    v: &Vehicle,
+) -> Result<Vec<Mode>, LinearError>
 where
     Size: SymmetricEigen<N> + Eigenvalues<S>,
 {
-    let (omega2, shapes) = undamped_eigen(m);
-    let damped: Vec<DampedMode> = damped_modes_of::<N, S>(m)
+    let (omega2, shapes) = undamped_eigen(m)?;
+    let damped: Vec<DampedMode> = damped_modes_of::<N, S>(m)?
         .into_iter()
         .filter(|d| d.eigenvalue.im > 0.0)
         .collect();
@@ -266,7 +276,7 @@ where
         .collect();
     let pairing = pair(&cols, &damped);
     let (lf, lr) = (v.front.cg_distance_m, v.rear.cg_distance_m);
-    (0..N)
+    Ok((0..N)
         .map(|i| {
             let shape = cols[i].clone();
             let amplitude_ratio_m = shape[0] / shape[1];
@@ -300,7 +310,7 @@ where
                 energy_share: share,
             }
         })
-        .collect()
+        .collect())
 }
 
 /// The modes of the vehicle (two for the paper's car, four with tyres), sorted by undamped
@@ -312,12 +322,12 @@ where
 ///
 /// // The paper's car (Matos et al., Table 1): pitch at 2.023 Hz, bounce at 2.765 Hz.
 /// let scene = halfcar::Scene::load("scenes/baja-paper.toml")?;
-/// let m = modes(scene.vehicle());
+/// let m = modes(scene.vehicle())?;
 /// assert_eq!((m[0].kind, m[1].kind), (ModeKind::Pitch, ModeKind::Bounce));
 /// assert!((m[0].frequency_hz - 2.023).abs() < 5e-4);
-/// # Ok::<(), halfcar::scene::LoadError>(())
+/// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
-pub fn modes(v: &Vehicle) -> Vec<Mode> {
+pub fn modes(v: &Vehicle) -> Result<Vec<Mode>, LinearError> {
     match Matrices4::new(v) {
         Some(m4) => modes_of::<4, 8>(&m4, v),
         None => modes_of::<2, 4>(&Matrices::new(v), v),

@@ -6,6 +6,7 @@
 //! The rates in [`WheelInputs`] enter only the outputs at the sample instants (q̇ = p + M⁻¹B_c u,
 //! accelerations, damper forces), never the state.
 
+use super::LinearError;
 use crate::output::Table;
 use crate::road::envelope::EnvelopeError;
 use crate::scene::{InitialState, Scene};
@@ -44,6 +45,9 @@ pub enum ResponseError {
     /// The road's envelope could not be built.
     #[error(transparent)]
     Road(#[from] EnvelopeError),
+    /// The model could not be discretized.
+    #[error(transparent)]
+    Linear(#[from] LinearError),
 }
 
 /// The time response: one value per input sample in every column. The tyre columns are
@@ -273,15 +277,11 @@ pub fn simulate_into(
     }
     let n = check_inputs(inputs)?;
     match Discretization4::new(vehicle, timestep_s) {
-        Some(d) => super::tyred::simulate(vehicle, &d, inputs, initial, n, out),
-        None => rigid(
-            vehicle,
-            &Discretization::new(vehicle, timestep_s),
-            inputs,
-            initial,
-            n,
-            out,
-        ),
+        Some(d) => super::tyred::simulate(vehicle, &d?, inputs, initial, n, out),
+        None => {
+            let d = Discretization::new(vehicle, timestep_s)?;
+            rigid(vehicle, &d, inputs, initial, n, out)
+        }
     }
     out.t_s.extend_from_slice(&inputs.t_s);
     out.front_input_m.extend_from_slice(&inputs.front_m);

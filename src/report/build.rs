@@ -83,7 +83,7 @@ pub fn comfort_run(
 
 /// Computes everything the report shows.
 pub fn build(scene: &Scene, options: &ReportOptions) -> Result<Report, ReportError> {
-    let modes = modes(&scene.vehicle);
+    let modes = modes(&scene.vehicle)?;
     let criteria = criteria::evaluate(&scene.vehicle, &modes);
     let comparison = compare(scene, &options.compare)?;
     let onset_s = comparison.engine.rear_input_start_s;

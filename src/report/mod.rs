@@ -24,6 +24,7 @@ use crate::compare::{CompareError, CompareOptions, Comparison};
 use crate::criteria::Criterion;
 use crate::linear::frf::FrequencyResponse;
 use crate::linear::response::ResponseError;
+use crate::linear::LinearError;
 use crate::linear::Mode;
 use crate::output::{write_atomic, WriteError};
 use crate::plot::PlotError;
@@ -39,6 +40,9 @@ pub enum ReportError {
     /// The linear model of the comfort run could not be solved.
     #[error(transparent)]
     Linear(#[from] ResponseError),
+    /// The modes could not be computed.
+    #[error(transparent)]
+    Modes(#[from] LinearError),
     /// A figure could not be drawn.
     #[error(transparent)]
     Plot(#[from] PlotError),

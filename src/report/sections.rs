@@ -184,6 +184,7 @@ fn criteria(h: &mut String, r: &Report) -> Result<(), ReportError> {
         &r.scene,
         &r.comparison.linear,
         r.comparison.engine.rear_input_start_s,
+        &r.modes,
     ));
     Ok(())
 }

@@ -17,8 +17,8 @@
 //! peaks as soon as the pulse ends, which says nothing about the suspension's absorption.
 
 use crate::criteria::Criterion;
-use crate::linear::modes;
 use crate::linear::response::{simulate, LinearResponse, WheelInputs};
+use crate::linear::Mode;
 use crate::scene::InitialState;
 use crate::scene::Scene;
 use crate::series::{input_onset_s, peak_signed, settle_time_s};
@@ -146,9 +146,13 @@ pub fn evaluate(scene: &Scene, r: &LinearResponse, rear_onset_s: f64) -> Vec<Cri
 
 /// The explanation under the table: which reading the citation fits, with the modal
 /// estimate of the 2 % settling time.
-pub fn explanation_html(scene: &Scene, r: &LinearResponse, rear_onset_s: f64) -> String {
+pub fn explanation_html(
+    scene: &Scene,
+    r: &LinearResponse,
+    rear_onset_s: f64,
+    modes: &[Mode],
+) -> String {
     let mut h = String::new();
-    let modes = modes(&scene.vehicle);
     h.push_str("<p>Samant's 0.2–0.5 s is tested two ways. <b>As 2 % settling</b>: a mode's envelope decays as e<sup>−ζωt</sup>, so settling to 2 % takes −ln 0.02/(ζω<sub>n</sub>) =");
     let estimates: Vec<String> = modes
         .iter()
