@@ -107,6 +107,7 @@ fn energy_drift(run: &EngineRun, v: &halfcar::Vehicle) -> f64 {
 /// coordinate η = vᵀ M q: (mode, engine frequency Hz, relative error against `modes`).
 fn ring_down(run: &EngineRun, v: &halfcar::Vehicle) -> Vec<(halfcar::linear::Mode, f64, f64)> {
     modes(v)
+        .unwrap()
         .into_iter()
         .map(|mode| {
             let eta: Vec<f64> = run
@@ -613,7 +614,7 @@ fn divergence_names_time_and_body() {
     let s = scene(
         DAMPED,
         "",
-        "[run]\nspeed_kmh = 0.0\nduration_s = 1.0\ntimestep_s = 0.001\n[initial]\nheave_velocity_m_s = 1.0e6",
+        "[run]\nspeed_kmh = 0.0\nduration_s = 1.0\ntimestep_s = 0.001\n[initial]\nheave_velocity_m_s = 900.0",
     );
     match engine::run(&s) {
         Err(e @ EngineError::Diverged { t_s, body, .. }) => {

@@ -174,9 +174,11 @@ fn obstacle_kind_and_keys() {
 
 #[test]
 fn step_count_over_the_limit() {
+    // 1000 s at 1 µs, the smallest timestep allowed: 10^9 steps against the 10^8 limit.
+    let scene = edit("timestep_s = 0.001", "timestep_s = 1e-6");
     rejects(
-        &edit("timestep_s = 0.001", "timestep_s = 1e-9"),
-        &["3000000000 steps", "limit"],
+        &scene.replacen("duration_s = 3.0", "duration_s = 1000.0", 1),
+        &["1e9 steps", "limit of 1e8"],
     );
 }
 

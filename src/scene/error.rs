@@ -72,7 +72,7 @@ pub enum SceneError {
         suggestion: Option<String>,
     },
     /// A number is NaN or infinite.
-    #[error("`{key}` is {value}; it must be a finite number")]
+    #[error("`{key}` is {}; it must be a finite number", short(*value))]
     NotFinite {
         /// Dotted key, such as `vehicle.front.stiffness_n_per_m`.
         key: String,
@@ -80,7 +80,7 @@ pub enum SceneError {
         value: f64,
     },
     /// A number outside its allowed range.
-    #[error("`{key}` = {value} is out of range; allowed: {allowed}")]
+    #[error("`{key}` = {} is out of range; allowed: {allowed}", short(*value))]
     OutOfRange {
         /// Dotted key.
         key: String,
@@ -166,13 +166,23 @@ pub enum SceneError {
         error: crate::road::profile::ProfileError,
     },
     /// `duration_s / timestep_s` is more steps than the limit.
-    #[error("`run.duration_s` / `run.timestep_s` = {steps} steps, over the limit of {limit}; lengthen the timestep or shorten the run")]
+    #[error("`run.duration_s` / `run.timestep_s` = {} steps, over the limit of {}; lengthen the timestep or shorten the run", short(*steps), short(*limit as f64))]
     TooManySteps {
         /// The steps asked for.
         steps: f64,
         /// [`super::MAX_STEPS`].
         limit: u64,
     },
+}
+
+/// A number in short form: scientific notation outside 1e-4 ≤ |v| < 1e6 (1e308 is `1e308`,
+/// not 309 digits), Rust's shortest form inside.
+pub(crate) fn short(v: f64) -> String {
+    if v != 0.0 && v.is_finite() && !(1e-4..1e6).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
 }
 
 impl SceneError {

@@ -22,7 +22,7 @@
 
 mod document;
 mod edit;
-mod error;
+pub(crate) mod error;
 mod obstacle;
 mod road;
 mod settings;

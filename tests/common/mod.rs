@@ -47,7 +47,7 @@ diameter_m = 0.4
 pub fn diverging_log() -> String {
     SHORT_LOG.replace(
         "[[obstacle]]",
-        "[initial]\nheave_velocity_m_s = 1.0e6\n[[obstacle]]",
+        "[initial]\nheave_velocity_m_s = 900.0\n[[obstacle]]",
     )
 }
 

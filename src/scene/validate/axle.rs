@@ -1,7 +1,7 @@
 //! `[vehicle.front]` and `[vehicle.rear]` checked into an [`Axle`]: the paper's rigid wheel on
 //! an equivalent spring, or a 4-DOF axle with a tyre and an unsprung mass.
 
-use super::bounds::{check, check_opt, Bound};
+use super::bounds::{check, check_opt, limits};
 use super::{DEFAULT_WHEEL_MASS_KG, DEFAULT_WHEEL_RADIUS_M};
 use crate::scene::spec::AxleSpec;
 use crate::scene::SceneError;
@@ -15,18 +15,18 @@ pub(super) fn axle(name: &'static str, a: &AxleSpec, mass_kg: f64) -> Result<Axl
     let mut tyre = tyre(name, a)?;
     let (stiffness_n_per_m, equivalent) = spring(name, a, tyre.as_ref())?;
     let damping_ns_per_m = damping(name, a, equivalent, mass_kg)?;
-    let cg_distance_m = check(&key("cg_distance_m"), a.cg_distance_m, Bound::Positive)?;
+    let cg_distance_m = check(&key("cg_distance_m"), a.cg_distance_m, limits::CAR_LENGTH_M)?;
     let wheel_radius_m = check_opt(
         &key("wheel_radius_m"),
         a.wheel_radius_m,
-        Bound::Positive,
+        limits::CAR_LENGTH_M,
         DEFAULT_WHEEL_RADIUS_M,
     )?;
     if let Some(t) = tyre.as_mut().filter(|_| a.tyre_max_deflection_m.is_none()) {
         t.max_deflection_m = DEFAULT_MAX_DEFLECTION_SHARE * wheel_radius_m;
     }
     let optional =
-        |k: &str, v: Option<f64>| v.map(|v| check(&key(k), v, Bound::Positive)).transpose();
+        |k: &str, v: Option<f64>| v.map(|v| check(&key(k), v, limits::TRAVEL_M)).transpose();
     Ok(Axle {
         cg_distance_m,
         stiffness_n_per_m,
@@ -35,7 +35,7 @@ pub(super) fn axle(name: &'static str, a: &AxleSpec, mass_kg: f64) -> Result<Axl
         wheel_mass_kg: check_opt(
             &key("wheel_mass_kg"),
             a.wheel_mass_kg,
-            Bound::Positive,
+            limits::MASS_KG,
             DEFAULT_WHEEL_MASS_KG,
         )?,
         bump_travel_m: optional("bump_travel_m", a.bump_travel_m)?,
@@ -78,18 +78,18 @@ fn tyre(name: &'static str, a: &AxleSpec) -> Result<Option<Tyre>, SceneError> {
         return Err(keys_error(name, "`wheel_mass_kg` is the paper's rigid wheel and `unsprung_mass_kg` a 4-DOF axle's unsprung mass: give only `unsprung_mass_kg` (it includes the wheel)".into()));
     }
     Ok(Some(Tyre {
-        unsprung_mass_kg: check(&key("unsprung_mass_kg"), m, Bound::Positive)?,
-        stiffness_n_per_m: check(&key("tyre_stiffness_n_per_m"), k, Bound::Positive)?,
+        unsprung_mass_kg: check(&key("unsprung_mass_kg"), m, limits::MASS_KG)?,
+        stiffness_n_per_m: check(&key("tyre_stiffness_n_per_m"), k, limits::STIFFNESS_N_PER_M)?,
         damping_ns_per_m: check_opt(
             &key("tyre_damping_ns_per_m"),
             a.tyre_damping_ns_per_m,
-            Bound::NonNegative,
+            limits::DAMPING_NS_PER_M,
             0.0,
         )?,
         max_deflection_m: check_opt(
             &key("tyre_max_deflection_m"),
             a.tyre_max_deflection_m,
-            Bound::Positive,
+            limits::TRAVEL_M,
             f64::NAN,
         )?,
     }))
@@ -98,7 +98,7 @@ fn tyre(name: &'static str, a: &AxleSpec) -> Result<Option<Tyre>, SceneError> {
 /// The motion ratio (1 when absent), checked.
 fn motion_ratio(name: &'static str, a: &AxleSpec) -> Result<f64, SceneError> {
     let key = format!("vehicle.{name}.motion_ratio");
-    check_opt(&key, a.motion_ratio, Bound::Positive, 1.0)
+    check_opt(&key, a.motion_ratio, limits::MOTION_RATIO, 1.0)
 }
 
 /// The suspension spring at the wheel and the equivalent (spring + tyre in series)
@@ -109,12 +109,12 @@ fn spring(name: &'static str, a: &AxleSpec, tyre: Option<&Tyre>) -> Result<(f64,
     match (a.stiffness_n_per_m, a.spring_stiffness_n_per_m, tyre) {
         (Some(k), None, None) => {
             no_motion_ratio(name, a)?;
-            let k = check(&key("stiffness_n_per_m"), k, Bound::Positive)?;
+            let k = check(&key("stiffness_n_per_m"), k, limits::STIFFNESS_N_PER_M)?;
             Ok((k, k))
         }
         (Some(k_eq), None, Some(t)) => {
             no_motion_ratio(name, a)?;
-            let k_eq = check(&key("stiffness_n_per_m"), k_eq, Bound::Positive)?;
+            let k_eq = check(&key("stiffness_n_per_m"), k_eq, limits::STIFFNESS_N_PER_M)?;
             if t.stiffness_n_per_m <= k_eq {
                 return Err(SceneError::OutOfRange {
                     key: key("tyre_stiffness_n_per_m"),
@@ -126,7 +126,7 @@ fn spring(name: &'static str, a: &AxleSpec, tyre: Option<&Tyre>) -> Result<(f64,
             Ok((k_eq * k_t / (k_t - k_eq), k_eq))
         }
         (None, Some(k), Some(t)) => {
-            let k = check(&key("spring_stiffness_n_per_m"), k, Bound::Positive)? * mr * mr;
+            let k = check(&key("spring_stiffness_n_per_m"), k, limits::STIFFNESS_N_PER_M)? * mr * mr;
             Ok((k, series_stiffness_n_per_m(k, t.stiffness_n_per_m)))
         }
         (Some(_), Some(_), _) => Err(keys_error(name, "give one of `stiffness_n_per_m` (the equivalent tyre + spring stiffness) and `spring_stiffness_n_per_m` (the wheel rate), not both".into())),
@@ -153,8 +153,10 @@ fn damping(
     let key = |k: &str| format!("vehicle.{name}.{k}");
     let mr = motion_ratio(name, a)?;
     match (a.damping_ns_per_m, a.damping_ratio) {
-        (Some(c), None) => Ok(check(&key("damping_ns_per_m"), c, Bound::NonNegative)? * mr * mr),
-        (None, Some(z)) => Ok(check(&key("damping_ratio"), z, Bound::NonNegative)?
+        (Some(c), None) => {
+            Ok(check(&key("damping_ns_per_m"), c, limits::DAMPING_NS_PER_M)? * mr * mr)
+        }
+        (None, Some(z)) => Ok(check(&key("damping_ratio"), z, limits::DAMPING_RATIO)?
             * eq7_critical_damping(equivalent_n_per_m, mass_kg)),
         (Some(_), Some(_)) => Err(SceneError::Damping {
             axle: name,

@@ -1,6 +1,6 @@
 //! `[engine]` checked into [`EngineSettings`].
 
-use super::bounds::{check_int, check_opt, choice, Bound};
+use super::bounds::{check_int, check_opt, choice, limits};
 use crate::scene::spec::EngineSpec;
 use crate::scene::{Drive, EngineSettings, SceneError, WheelShape};
 
@@ -44,28 +44,28 @@ pub(super) fn engine(raw: Option<&EngineSpec>) -> Result<EngineSettings, SceneEr
         wheel_width_m: check_opt(
             &key("wheel_width_m"),
             e.wheel_width_m,
-            Bound::Positive,
+            limits::WIDTH_M,
             d.wheel_width_m,
         )?,
-        friction: check_opt(&key("friction"), e.friction, Bound::NonNegative, d.friction)?,
+        friction: check_opt(&key("friction"), e.friction, limits::FRICTION, d.friction)?,
         solver_iterations,
         stabilization_iterations,
         contact_natural_frequency_hz: check_opt(
             &key("contact_natural_frequency_hz"),
             e.contact_natural_frequency_hz,
-            Bound::Positive,
+            limits::FREQUENCY_HZ,
             d.contact_natural_frequency_hz,
         )?,
         contact_damping_ratio: check_opt(
             &key("contact_damping_ratio"),
             e.contact_damping_ratio,
-            Bound::NonNegative,
+            limits::DAMPING_RATIO,
             d.contact_damping_ratio,
         )?,
         max_drive_torque_nm: check_opt(
             &key("max_drive_torque_nm"),
             e.max_drive_torque_nm,
-            Bound::Positive,
+            limits::TORQUE_NM,
             d.max_drive_torque_nm,
         )?,
     })

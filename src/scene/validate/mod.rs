@@ -13,13 +13,17 @@ pub(super) use obstacle::obstacle;
 use super::spec::{InitialSpec, RunSpec, SceneSpec};
 use super::{InitialState, Run, Scene, SceneError};
 use crate::road::profile::{MeasuredProfile, ProfileError};
+use crate::scene::error::short;
 use crate::vehicle::{AxleId, Vehicle};
-use bounds::{check, check_opt, Bound};
+use bounds::{check, check_opt, limits};
 use std::path::PathBuf;
 use std::sync::Arc;
 
 /// Most steps a run may take (`duration_s / timestep_s`).
 pub const MAX_STEPS: u64 = 100_000_000;
+
+/// Most obstacles of a scene.
+pub const MAX_OBSTACLES: usize = 10_000;
 
 /// Default wheel radius, m.
 pub const DEFAULT_WHEEL_RADIUS_M: f64 = 0.29;
@@ -51,6 +55,13 @@ pub(crate) fn validate(
             allowed: "0 for the paper's rigid wheel: a hub displacement needs a car with tyres (`unsprung_mass_kg` and `tyre_stiffness_n_per_m`)".into(),
         });
     }
+    if spec.obstacle.len() > MAX_OBSTACLES {
+        return Err(SceneError::OutOfRange {
+            key: "obstacle".into(),
+            value: spec.obstacle.len() as f64,
+            allowed: format!("at most {MAX_OBSTACLES} obstacles (a washboard or a random road covers many waves in one)"),
+        });
+    }
     let obstacles = spec
         .obstacle
         .iter()
@@ -70,11 +81,11 @@ pub(crate) fn validate(
 
 fn vehicle(spec: &SceneSpec) -> Result<Vehicle, SceneError> {
     let v = &spec.vehicle;
-    let mass_kg = check("vehicle.mass_kg", v.mass_kg, Bound::Positive)?;
+    let mass_kg = check("vehicle.mass_kg", v.mass_kg, limits::MASS_KG)?;
     let pitch_inertia_kg_m2 = check(
         "vehicle.pitch_inertia_kg_m2",
         v.pitch_inertia_kg_m2,
-        Bound::Positive,
+        limits::INERTIA_KG_M2,
     )?;
     let front = axle::axle("front", &v.front, mass_kg)?;
     let rear = axle::axle("rear", &v.rear, mass_kg)?;
@@ -93,7 +104,7 @@ fn vehicle(spec: &SceneSpec) -> Result<Vehicle, SceneError> {
         mass_kg,
         pitch_inertia_kg_m2,
         cg_height_m: front.wheel_radius_m,
-        seat_x_m: check_opt("vehicle.seat_x_m", v.seat_x_m, Bound::Any, 0.0)?,
+        seat_x_m: check_opt("vehicle.seat_x_m", v.seat_x_m, limits::CAR_POSITION_M, 0.0)?,
         front,
         rear,
     };
@@ -106,30 +117,32 @@ fn vehicle(spec: &SceneSpec) -> Result<Vehicle, SceneError> {
     vehicle.cg_height_m = check_opt(
         "vehicle.cg_height_m",
         v.cg_height_m,
-        Bound::Positive,
+        limits::CAR_LENGTH_M,
         hub_height_m,
     )?;
     Ok(vehicle)
 }
 
 pub(super) fn run(r: &RunSpec) -> Result<Run, SceneError> {
+    let speed_kmh = check("run.speed_kmh", r.speed_kmh, limits::SPEED_KMH)?;
+    let duration_s = check("run.duration_s", r.duration_s, limits::TIME_S)?;
+    if r.timestep_s > duration_s {
+        return Err(SceneError::OutOfRange {
+            key: "run.timestep_s".into(),
+            value: r.timestep_s,
+            allowed: format!("> 0 and <= run.duration_s ({} s)", short(duration_s)),
+        });
+    }
     let run = Run {
-        speed_kmh: check("run.speed_kmh", r.speed_kmh, Bound::NonNegative)?,
-        duration_s: check("run.duration_s", r.duration_s, Bound::Positive)?,
-        timestep_s: check("run.timestep_s", r.timestep_s, Bound::Positive)?,
+        speed_kmh,
+        duration_s,
+        timestep_s: check("run.timestep_s", r.timestep_s, limits::TIMESTEP_S)?,
     };
     let steps = run.duration_s / run.timestep_s;
     if steps > MAX_STEPS as f64 {
         return Err(SceneError::TooManySteps {
             steps,
             limit: MAX_STEPS,
-        });
-    }
-    if run.timestep_s > run.duration_s {
-        return Err(SceneError::OutOfRange {
-            key: "run.timestep_s".into(),
-            value: run.timestep_s,
-            allowed: format!("> 0 and <= run.duration_s ({} s)", run.duration_s),
         });
     }
     Ok(run)
@@ -139,13 +152,21 @@ fn initial(raw: Option<&InitialSpec>) -> Result<InitialState, SceneError> {
     let Some(i) = raw else {
         return Ok(InitialState::default());
     };
-    let any = |key: &str, v: Option<f64>| check_opt(key, v, Bound::Any, 0.0);
+    let or_0 = |key: &str, v: Option<f64>, bound| check_opt(key, v, bound, 0.0);
     Ok(InitialState {
-        heave_m: any("initial.heave_m", i.heave_m)?,
-        pitch_rad: any("initial.pitch_rad", i.pitch_rad)?,
-        heave_velocity_m_s: any("initial.heave_velocity_m_s", i.heave_velocity_m_s)?,
-        pitch_velocity_rad_s: any("initial.pitch_velocity_rad_s", i.pitch_velocity_rad_s)?,
-        front_hub_m: any("initial.front_hub_m", i.front_hub_m)?,
-        rear_hub_m: any("initial.rear_hub_m", i.rear_hub_m)?,
+        heave_m: or_0("initial.heave_m", i.heave_m, limits::DISPLACEMENT_M)?,
+        pitch_rad: or_0("initial.pitch_rad", i.pitch_rad, limits::ANGLE_RAD)?,
+        heave_velocity_m_s: or_0(
+            "initial.heave_velocity_m_s",
+            i.heave_velocity_m_s,
+            limits::VELOCITY_M_S,
+        )?,
+        pitch_velocity_rad_s: or_0(
+            "initial.pitch_velocity_rad_s",
+            i.pitch_velocity_rad_s,
+            limits::RATE_RAD_S,
+        )?,
+        front_hub_m: or_0("initial.front_hub_m", i.front_hub_m, limits::DISPLACEMENT_M)?,
+        rear_hub_m: or_0("initial.rear_hub_m", i.rear_hub_m, limits::DISPLACEMENT_M)?,
     })
 }

@@ -1,7 +1,8 @@
 //! `[[obstacle]]` entries checked into [`Obstacle`]s: one function per kind.
 
-use super::bounds::{check, Bound};
+use super::bounds::{check, limits, Bound};
 use super::ProfileSource;
+use crate::road::profile::MeasuredProfile;
 use crate::road::random::{grid_intervals, CLASSES, MAX_DX_M, MAX_SAMPLES};
 use crate::scene::obstacle::OBSTACLE_KEYS;
 use crate::scene::spec::ObstacleSpec;
@@ -38,7 +39,7 @@ impl Entry<'_> {
     }
 
     fn at(&self) -> Result<f64, SceneError> {
-        self.need("at_m", self.o.at_m, Bound::NonNegative)
+        self.need("at_m", self.o.at_m, limits::ROAD_POSITION_M)
     }
 }
 
@@ -115,38 +116,38 @@ pub(crate) fn obstacle(
 fn log(e: &Entry) -> Result<Obstacle, SceneError> {
     Ok(Obstacle::Log {
         at_m: e.at()?,
-        diameter_m: e.need("diameter_m", e.o.diameter_m, Bound::Positive)?,
+        diameter_m: e.need("diameter_m", e.o.diameter_m, limits::ROAD_HEIGHT_M)?,
     })
 }
 
 fn bump(e: &Entry) -> Result<Obstacle, SceneError> {
     Ok(Obstacle::Bump {
         at_m: e.at()?,
-        height_m: e.need("height_m", e.o.height_m, Bound::Positive)?,
-        length_m: e.need("length_m", e.o.length_m, Bound::Positive)?,
+        height_m: e.need("height_m", e.o.height_m, limits::ROAD_HEIGHT_M)?,
+        length_m: e.need("length_m", e.o.length_m, limits::ROAD_LENGTH_M)?,
     })
 }
 
 fn step(e: &Entry) -> Result<Obstacle, SceneError> {
     Ok(Obstacle::Step {
         at_m: e.at()?,
-        height_m: e.need("height_m", e.o.height_m, Bound::NonZero)?,
+        height_m: e.need("height_m", e.o.height_m, limits::ROAD_STEP_M)?,
     })
 }
 
 fn pothole(e: &Entry) -> Result<Obstacle, SceneError> {
     Ok(Obstacle::Pothole {
         at_m: e.at()?,
-        depth_m: e.need("depth_m", e.o.depth_m, Bound::Positive)?,
-        length_m: e.need("length_m", e.o.length_m, Bound::Positive)?,
+        depth_m: e.need("depth_m", e.o.depth_m, limits::ROAD_HEIGHT_M)?,
+        length_m: e.need("length_m", e.o.length_m, limits::ROAD_LENGTH_M)?,
     })
 }
 
 fn ramp(e: &Entry) -> Result<Obstacle, SceneError> {
     Ok(Obstacle::Ramp {
         at_m: e.at()?,
-        height_m: e.need("height_m", e.o.height_m, Bound::Positive)?,
-        length_m: e.need("length_m", e.o.length_m, Bound::Positive)?,
+        height_m: e.need("height_m", e.o.height_m, limits::ROAD_HEIGHT_M)?,
+        length_m: e.need("length_m", e.o.length_m, limits::ROAD_LENGTH_M)?,
     })
 }
 
@@ -161,8 +162,8 @@ fn washboard(e: &Entry) -> Result<Obstacle, SceneError> {
     }
     Ok(Obstacle::Washboard {
         at_m: e.at()?,
-        amplitude_m: e.need("amplitude_m", e.o.amplitude_m, Bound::Positive)?,
-        wavelength_m: e.need("wavelength_m", e.o.wavelength_m, Bound::Positive)?,
+        amplitude_m: e.need("amplitude_m", e.o.amplitude_m, limits::ROAD_HEIGHT_M)?,
+        wavelength_m: e.need("wavelength_m", e.o.wavelength_m, limits::ROAD_LENGTH_M)?,
         count: count as u32,
     })
 }
@@ -170,7 +171,7 @@ fn washboard(e: &Entry) -> Result<Obstacle, SceneError> {
 /// A pulse's rear lag defaults to wheelbase / speed, which needs a speed.
 fn pulse(e: &Entry, vehicle: &Vehicle, run: &Run) -> Result<Obstacle, SceneError> {
     let rear_lag_s = match e.o.rear_lag_s {
-        Some(v) => check(&e.key("rear_lag_s"), v, Bound::NonNegative)?,
+        Some(v) => check(&e.key("rear_lag_s"), v, limits::TIME_FROM_0_S)?,
         None if run.speed_kmh > 0.0 => vehicle.wheelbase_m() / run.speed_m_s(),
         None => {
             return Err(SceneError::OutOfRange {
@@ -184,15 +185,15 @@ fn pulse(e: &Entry, vehicle: &Vehicle, run: &Run) -> Result<Obstacle, SceneError
         }
     };
     Ok(Obstacle::Pulse {
-        amplitude_m: e.need("amplitude_m", e.o.amplitude_m, Bound::Any)?,
-        omega_rad_s: e.need("omega_rad_s", e.o.omega_rad_s, Bound::Positive)?,
-        start_s: e.need("start_s", e.o.start_s, Bound::NonNegative)?,
+        amplitude_m: e.need("amplitude_m", e.o.amplitude_m, limits::ROAD_AMPLITUDE_M)?,
+        omega_rad_s: e.need("omega_rad_s", e.o.omega_rad_s, limits::OMEGA_RAD_S)?,
+        start_s: e.need("start_s", e.o.start_s, limits::TIME_FROM_0_S)?,
         rear_lag_s,
     })
 }
 
 fn random(e: &Entry) -> Result<Obstacle, SceneError> {
-    let length_m = e.need("length_m", e.o.length_m, Bound::Positive)?;
+    let length_m = e.need("length_m", e.o.length_m, limits::ROAD_LENGTH_M)?;
     if grid_intervals(length_m) >= MAX_SAMPLES && length_m / MAX_SAMPLES as f64 > MAX_DX_M {
         return Err(SceneError::OutOfRange {
             key: e.key("length_m"),
@@ -233,6 +234,19 @@ fn random(e: &Entry) -> Result<Obstacle, SceneError> {
     })
 }
 
+/// A measured profile's rows within the plausible road: its span and its heights.
+fn plausible_profile(e: &Entry, name: &str, p: &MeasuredProfile) -> Result<(), SceneError> {
+    let key = |what: &str| format!("obstacle.{}.file ({name}: {what})", e.index);
+    check(&key("span of x_m"), p.span_m(), limits::ROAD_LENGTH_M)?;
+    for &x in &p.x_m {
+        check(&key("x_m"), x, limits::PROFILE_X_M)?;
+    }
+    for &h in &p.height_m {
+        check(&key("height_m"), h, limits::ROAD_AMPLITUDE_M)?;
+    }
+    Ok(())
+}
+
 /// A measured profile: its file comes from `profiles` (read once per document).
 fn profile(e: &Entry, profiles: &mut ProfileSource) -> Result<Obstacle, SceneError> {
     let name = e.o.file.as_deref().ok_or_else(|| e.missing("file"))?;
@@ -242,15 +256,16 @@ fn profile(e: &Entry, profiles: &mut ProfileSource) -> Result<Obstacle, SceneErr
         error,
     })?;
     let at_m = match e.o.at_m {
-        Some(v) => check(&e.key("at_m"), v, Bound::NonNegative)?,
+        Some(v) => check(&e.key("at_m"), v, limits::ROAD_POSITION_M)?,
         None => {
             let key = format!(
                 "obstacle.{}.at_m (default: the first x_m of {name})",
                 e.index
             );
-            check(&key, profile.x_m[0], Bound::NonNegative)?
+            check(&key, profile.x_m[0], limits::ROAD_POSITION_M)?
         }
     };
+    plausible_profile(e, name, &profile)?;
     let (dx_m, heights) = profile.resample();
     Ok(Obstacle::Profile {
         at_m,
