@@ -671,3 +671,37 @@ fn fast_settings_keep_the_accuracy() {
     eprintln!("fast: log peak heave {peak_rise:.3} m");
     assert!(peak_rise > 0.3);
 }
+
+/// The divergence check's sink threshold against what the shipped scenes do: every scene runs
+/// to its end (none diverges), and the deepest any wheel goes into the road is under a quarter
+/// of the threshold (`SINK_FRACTION`), so a wheel past it has gone through the road and is
+/// not merely pressed into it (docs/models.md, "Divergence"; measured 1.4 % of the radius).
+#[test]
+fn shipped_scenes_keep_their_wheels_on_the_road() {
+    let mut scenes: Vec<_> = std::fs::read_dir(common::scenes_dir())
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    scenes.sort();
+    for path in scenes {
+        let s = Scene::load(&path).unwrap();
+        let road = s.road();
+        let radius_m = AxleId::BOTH.map(|a| s.vehicle().axle(a).wheel_radius_m);
+        let mut deepest = [0.0f64; 2];
+        engine::run_observed(&s, &mut |x: &engine::Sample| {
+            for (i, w) in x.wheels.iter().enumerate() {
+                let sunk_m = road.height_m(w.x_m) + radius_m[i] - w.y_m;
+                deepest[i] = deepest[i].max(sunk_m / radius_m[i]);
+            }
+        })
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        eprintln!(
+            "{}: deepest wheel into the road {:.2} % / {:.2} % of its radius",
+            path.display(),
+            100.0 * deepest[0],
+            100.0 * deepest[1]
+        );
+        assert!(deepest.iter().all(|&d| d < engine::SINK_FRACTION / 4.0));
+    }
+}

@@ -2,6 +2,7 @@
 //! joints, and its first sample.
 
 use super::{drive, ground, suspension, EngineError, Sample};
+use crate::road::surface::Surface;
 use crate::road::Road;
 use crate::scene::{Drive, Scene, WheelShape};
 use crate::vehicle::{AxleId, Tyre, GRAVITY_M_S2};
@@ -49,6 +50,8 @@ pub(super) struct Car {
     pub(super) max_drive_torque_nm: f64,
     pub(super) drive_gain: f64,
     pub(super) road: Road,
+    /// The road's surface, for the check that no wheel sinks into it.
+    pub(super) surface: Surface,
     /// End of the last obstacle along the track, m (for `climbed`).
     pub(super) road_end_s_m: f64,
     /// The torque drive's torque in the step being taken, N·m (0 for the rig).
@@ -95,6 +98,7 @@ impl Car {
                 v.rear.wheel_radius_m,
                 scene.run.timestep_s,
             ),
+            surface: Surface::new(&road),
             road,
             road_end_s_m,
             drive_torque_nm: 0.0,

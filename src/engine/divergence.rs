@@ -1,13 +1,24 @@
-//! The divergence check: a body whose state is not finite, or that is far from where the
-//! car should be, stops the run with [`EngineError::Diverged`].
+//! The divergence check: a body whose state is not finite or that is far from where the car
+//! should be, a wheel sunk into the road, a chassis turned over, or a sample that is not
+//! finite stops the run with [`EngineError::Diverged`].
 
 use super::car::Car;
+use super::probe::wrap_pi;
 use super::EngineError;
 use crate::scene::Drive;
 use rapier3d::prelude::*;
 
 /// Distance from its nominal position beyond which a body is taken to have diverged, m.
 pub const DIVERGENCE_DISTANCE_M: f64 = 100.0;
+
+/// Depth into the road, as a fraction of the wheel's radius, beyond which a wheel has gone
+/// through it: a contact holds a wheel within millimetres of the surface
+/// (`docs/models.md`, "Divergence").
+pub const SINK_FRACTION: f64 = 0.25;
+
+/// Pitch beyond which the chassis has turned over, rad: past vertical the car would land on
+/// its body, which the half car has no collider for.
+pub const FLIP_PITCH_RAD: f64 = std::f64::consts::FRAC_PI_2;
 
 impl Car {
     /// Checks every body for NaN or flying off.
@@ -16,7 +27,14 @@ impl Car {
     /// torque drive, which may stop or roll back, the chassis no further than the distance
     /// limit behind its start or ahead of the scene speed's path, and every body at the CG's
     /// height about the chassis' own x.
-    pub(super) fn check(&self, world: &PhysicsWorld, t: f64) -> Result<(), EngineError> {
+    pub(super) fn check(&mut self, world: &PhysicsWorld, t: f64) -> Result<(), EngineError> {
+        self.check_bodies(world, t)?;
+        self.check_wheels_above_the_road(t)?;
+        self.check_sample(t)
+    }
+
+    /// Every body finite and near where the car should be.
+    fn check_bodies(&self, world: &PhysicsWorld, t: f64) -> Result<(), EngineError> {
         let nominal_x = self.chassis_x0_m + self.speed_m_s * t;
         let chassis_x = world.bodies[self.chassis].translation().x as f64 + self.origin_x_m;
         let reference_x = match self.drive {
@@ -57,6 +75,54 @@ impl Car {
                     ),
                 });
             }
+        }
+        Ok(())
+    }
+}
+
+impl Car {
+    /// Every rolling body (wheel or tread ring) above the road by more than
+    /// (1 − [`SINK_FRACTION`]) of its radius.
+    fn check_wheels_above_the_road(&mut self, t: f64) -> Result<(), EngineError> {
+        for (i, name) in [(0, "front wheel"), (1, "rear wheel")] {
+            let w = &self.sample.wheels[i];
+            let r = self.wheels[i].radius_m;
+            let sunk_m = self.surface.height_m(w.x_m) + r - w.y_m;
+            if sunk_m > SINK_FRACTION * r {
+                return Err(EngineError::Diverged {
+                    t_s: t,
+                    body: name,
+                    what: format!(
+                        "is {sunk_m:.3} m into the road at {:.3} m along it (limit {SINK_FRACTION} of its {r} m radius)",
+                        w.x_m
+                    ),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// The chassis upright, and every number of the sample finite.
+    fn check_sample(&self, t: f64) -> Result<(), EngineError> {
+        let pitch = self.sample.chassis_pitch_rad;
+        let upright = wrap_pi(pitch).abs() <= FLIP_PITCH_RAD;
+        if !upright {
+            return Err(EngineError::Diverged {
+                t_s: t,
+                body: "chassis",
+                what: format!(
+                    "turned over: pitch {:.1}° is past {:.0}° (the half car has no body to land on)",
+                    pitch.to_degrees(),
+                    FLIP_PITCH_RAD.to_degrees()
+                ),
+            });
+        }
+        if let Some((body, field)) = self.sample.first_non_finite() {
+            return Err(EngineError::Diverged {
+                t_s: t,
+                body,
+                what: format!("`{field}` is not finite (NaN or infinite)"),
+            });
         }
         Ok(())
     }

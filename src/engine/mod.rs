@@ -47,7 +47,7 @@ mod suspension;
 mod world;
 
 pub use collect::{Columns, LIFT_OFF_MIN_GAP_M};
-pub use divergence::DIVERGENCE_DISTANCE_M;
+pub use divergence::{DIVERGENCE_DISTANCE_M, FLIP_PITCH_RAD, SINK_FRACTION};
 pub use origin::REBASE_AT_M;
 pub use sample::{EngineRun, LiftOff, Sample, WheelSample, WheelSeries};
 pub use suspension::motor_damping;

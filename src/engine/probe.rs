@@ -10,7 +10,7 @@ fn angle_z(q: &Rotation) -> f64 {
 }
 
 /// An angle brought into (−π, π], rad.
-fn wrap_pi(a: f64) -> f64 {
+pub(super) fn wrap_pi(a: f64) -> f64 {
     let mut a = a % std::f64::consts::TAU;
     if a > std::f64::consts::PI {
         a -= std::f64::consts::TAU;

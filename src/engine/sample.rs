@@ -77,6 +77,43 @@ impl Sample {
     pub fn wheel(&self, axle: AxleId) -> &WheelSample {
         &self.wheels[axle as usize]
     }
+
+    /// The body and the name of the first number that is NaN or infinite, if any.
+    pub fn first_non_finite(&self) -> Option<(&'static str, &'static str)> {
+        let chassis = [
+            ("heave_m", self.heave_m),
+            ("pitch_rad", self.pitch_rad),
+            ("heave_velocity_m_s", self.heave_velocity_m_s),
+            ("pitch_velocity_rad_s", self.pitch_velocity_rad_s),
+            ("chassis_x_m", self.chassis_x_m),
+            ("chassis_y_m", self.chassis_y_m),
+            ("forward_speed_m_s", self.forward_speed_m_s),
+            ("drive_torque_nm", self.drive_torque_nm),
+        ];
+        let bad = |fields: &[(&'static str, f64)]| {
+            fields.iter().find(|(_, v)| !v.is_finite()).map(|(k, _)| *k)
+        };
+        if let Some(field) = bad(&chassis) {
+            return Some(("chassis", field));
+        }
+        for (w, body) in self.wheels.iter().zip(["front wheel", "rear wheel"]) {
+            let fields = [
+                ("x_m", w.x_m),
+                ("y_m", w.y_m),
+                ("spin_rad", w.spin_rad),
+                ("hub_rise_m", w.hub_rise_m),
+                ("tyre_deflection_m", w.tyre_deflection_m),
+                ("deflection_m", w.deflection_m),
+                ("force_n", w.force_n),
+                ("normal_force_n", w.normal_force_n),
+                ("tyre_force_n", w.tyre_force_n),
+            ];
+            if let Some(field) = bad(&fields) {
+                return Some((body, field));
+            }
+        }
+        None
+    }
 }
 
 /// An interval in which a wheel touches nothing.

@@ -10,6 +10,7 @@ pub mod envelope;
 mod index;
 pub mod profile;
 pub mod random;
+pub(crate) mod surface;
 
 use std::sync::Arc;
 

@@ -42,7 +42,7 @@ diameter_m = 0.4
 "#
 );
 
-/// [`SHORT_LOG`] with an absurd initial heave rate (10⁶ m/s) that flies the car off: the
+/// [`SHORT_LOG`] with an absurd initial heave rate (900 m/s) that flies the car off: the
 /// engine stops it as diverged.
 pub fn diverging_log() -> String {
     SHORT_LOG.replace(
@@ -60,6 +60,37 @@ pub fn command() -> Command {
 /// Runs `halfcar ARGS` to the end.
 pub fn halfcar(args: &[&str]) -> Output {
     command().args(args).output().expect("the binary runs")
+}
+
+/// Runs `halfcar ARGS` like [`halfcar`], killing it and failing the test if it takes longer
+/// than `limit` (a hang guard, not a timing check: limits are many times the expected time).
+pub fn halfcar_within(args: &[&str], limit: std::time::Duration) -> Output {
+    let dir = tempfile::tempdir().unwrap();
+    let out = std::fs::File::create(dir.path().join("stdout")).unwrap();
+    let err = std::fs::File::create(dir.path().join("stderr")).unwrap();
+    let mut child = command()
+        .args(args)
+        .stdout(out)
+        .stderr(err)
+        .spawn()
+        .expect("the binary runs");
+    let start = std::time::Instant::now();
+    let status = loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            break status;
+        }
+        if start.elapsed() > limit {
+            child.kill().unwrap();
+            child.wait().unwrap();
+            panic!("halfcar {args:?} ran over {limit:?}");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    };
+    Output {
+        status,
+        stdout: std::fs::read(dir.path().join("stdout")).unwrap(),
+        stderr: std::fs::read(dir.path().join("stderr")).unwrap(),
+    }
 }
 
 /// Asserts the run exited 0 (printing its exit code and stderr if not) and returns stdout.
