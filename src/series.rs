@@ -58,6 +58,13 @@ pub fn settle_time_s(t_s: &[f64], heave_m: &[f64], pitch_rad: &[f64], from_s: f6
 /// Normalized RMS error: RMS(`x` − `reference`) / (max − min of `reference`), over the
 /// common length. NaN when the reference is constant or empty.
 pub fn nrmse(x: &[f64], reference: &[f64]) -> f64 {
+    nrmse_with_floor(x, reference, 0.0)
+}
+
+/// [`nrmse`] divided by the larger of the reference's range and `min_range` (in the series'
+/// unit), so that a reference that barely moves (a flat road) gives the error against a
+/// resolution, not a division by zero. NaN when empty, or when both are 0.
+pub fn nrmse_with_floor(x: &[f64], reference: &[f64], min_range: f64) -> f64 {
     let n = x.len().min(reference.len());
     if n == 0 {
         return f64::NAN;
@@ -68,7 +75,9 @@ pub fn nrmse(x: &[f64], reference: &[f64]) -> f64 {
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
             (lo.min(v), hi.max(v))
         });
-    (sq / n as f64).sqrt() / (hi - lo)
+    let range = hi - lo;
+    let scale = if range >= min_range { range } else { min_range };
+    (sq / n as f64).sqrt() / scale
 }
 
 /// When a sampled input first departs from rest: the time of the last sample with

@@ -3,7 +3,7 @@
 use crate::engine::{EngineRun, LiftOff};
 use crate::linear::response::LinearResponse;
 use crate::linear::validity::{self, TyreInterval};
-use crate::series::{argmax_abs, nrmse, peak_signed, settle_time_s};
+use crate::series::{argmax_abs, nrmse_with_floor, peak_signed, settle_time_s};
 use crate::vehicle::Vehicle;
 
 use serde::Serialize;
@@ -142,6 +142,24 @@ impl TyreWarnings {
     }
 }
 
+/// Smallest heave range an NRMSE divides by, m. A linear response that moves less (on a flat
+/// road it is 0) is measured against 5 mm, so that the verdict's 5 % is a quarter millimetre:
+/// above the engine's static contact sag (0.09 mm), below anything a ride study resolves.
+pub const NRMSE_MIN_HEAVE_RANGE_M: f64 = 5e-3;
+
+/// Smallest pitch range an NRMSE divides by, rad: 5 mrad (0.29°), as for heave.
+pub const NRMSE_MIN_PITCH_RANGE_RAD: f64 = 5e-3;
+
+/// The heave NRMSE of `x` against `reference` ([`NRMSE_MIN_HEAVE_RANGE_M`]).
+fn heave_nrmse(x: &[f64], reference: &[f64]) -> f64 {
+    nrmse_with_floor(x, reference, NRMSE_MIN_HEAVE_RANGE_M)
+}
+
+/// The pitch NRMSE of `x` against `reference` ([`NRMSE_MIN_PITCH_RANGE_RAD`]).
+fn pitch_nrmse(x: &[f64], reference: &[f64]) -> f64 {
+    nrmse_with_floor(x, reference, NRMSE_MIN_PITCH_RANGE_RAD)
+}
+
 /// Why the linear model is not valid, in words: the engine's lift-off, the model's own tyre
 /// warnings, the NRMSE and the small-angle limit.
 fn reasons(
@@ -199,8 +217,8 @@ pub(super) fn metrics(
         &measured.pitch_rad,
         from_s,
     );
-    let nrmse_heave = nrmse(&engine.heave_m, &linear.heave_m);
-    let nrmse_pitch = nrmse(&engine.pitch_rad, &linear.pitch_rad);
+    let nrmse_heave = heave_nrmse(&engine.heave_m, &linear.heave_m);
+    let nrmse_pitch = pitch_nrmse(&engine.pitch_rad, &linear.pitch_rad);
     let max_pitch_rad = engine.pitch_rad.iter().fold(0.0f64, |a, p| a.max(p.abs()));
     let small_angle_error = if max_pitch_rad > 0.0 {
         1.0 - max_pitch_rad.sin() / max_pitch_rad
@@ -219,8 +237,8 @@ pub(super) fn metrics(
     Metrics {
         nrmse_heave,
         nrmse_pitch,
-        nrmse_heave_measured: nrmse(&engine.heave_m, &measured.heave_m),
-        nrmse_pitch_measured: nrmse(&engine.pitch_rad, &measured.pitch_rad),
+        nrmse_heave_measured: heave_nrmse(&engine.heave_m, &measured.heave_m),
+        nrmse_pitch_measured: pitch_nrmse(&engine.pitch_rad, &measured.pitch_rad),
         peak_heave_error_m: e.peak_heave_m.abs() - l.peak_heave_m.abs(),
         peak_pitch_error_rad: e.peak_pitch_rad.abs() - l.peak_pitch_rad.abs(),
         engine: e,

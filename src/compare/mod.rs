@@ -25,7 +25,10 @@ mod figure;
 mod metrics;
 
 pub use figure::CompareFigure;
-pub use metrics::{CompareOptions, LiftOffJson, Metrics, ModelSummary};
+pub use metrics::{
+    CompareOptions, LiftOffJson, Metrics, ModelSummary, NRMSE_MIN_HEAVE_RANGE_M,
+    NRMSE_MIN_PITCH_RANGE_RAD,
+};
 
 use crate::engine::{self, EngineError, EngineRun};
 use crate::linear::response::{road_inputs, simulate, LinearResponse, ResponseError, WheelInputs};
