@@ -152,7 +152,7 @@ pub fn to_json(c: &Comparison) -> serde_json::Value {
 
 fn print_summary(scene: &Scene, c: &Comparison) {
     let m = &c.metrics;
-    println!("{}\n", scene.name());
+    println!("{}\n", super::text::one_line(scene.name()));
     println!(
         "{:<30} {:>14} {:>14} {:>14}",
         "", "engine", "linear (env.)", "linear (meas.)"

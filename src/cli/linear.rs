@@ -102,7 +102,7 @@ pub fn run(args: Args) -> Result<()> {
         }));
         return Ok(());
     }
-    println!("{}\n", scene.name());
+    println!("{}\n", super::text::one_line(scene.name()));
     println!(
         "steps                {steps} at {} s",
         scene.run().timestep_s
@@ -129,8 +129,13 @@ pub fn run(args: Args) -> Result<()> {
 pub fn run_frf(args: FrfArgs) -> Result<()> {
     let scene = Scene::load(&args.scene)?;
     let t_solve = Instant::now();
-    let resp = frf::frf_scene(&scene, args.min_hz, args.max_hz, args.points)
-        .map_err(|e| UsageError(e.to_string()))?;
+    let resp =
+        frf::frf_scene(&scene, args.min_hz, args.max_hz, args.points).map_err(|e| match e {
+            frf::FrfError::TooFewPoints(_) | frf::FrfError::TooManyPoints(_) => {
+                UsageError(format!("--points {}: {e}", args.points))
+            }
+            _ => UsageError(e.to_string()),
+        })?;
     let solve_us = round_us(t_solve.elapsed());
     if let Some(path) = &args.csv {
         resp.to_table().save_csv(path)?;
@@ -175,7 +180,7 @@ pub fn run_frf(args: FrfArgs) -> Result<()> {
         }));
         return Ok(());
     }
-    println!("{}\n", scene.name());
+    println!("{}\n", super::text::one_line(scene.name()));
     println!(
         "{} points, {}–{} Hz, wheelbase delay {:.4} s",
         f.len(),

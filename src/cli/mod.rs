@@ -7,6 +7,7 @@ mod modes;
 mod report;
 mod run;
 mod sweep;
+mod text;
 
 use clap::{Parser, Subcommand};
 
@@ -62,7 +63,7 @@ pub fn run() -> i32 {
     match result {
         Ok(()) => 0,
         Err(e) => {
-            eprintln!("halfcar: error: {e:#}");
+            eprintln!("halfcar: error: {}", text::message(&format!("{e:#}")));
             exit_code(&e)
         }
     }

@@ -31,7 +31,7 @@ pub fn run(args: Args) -> Result<()> {
         }));
         return Ok(());
     }
-    println!("{}\n", scene.name());
+    println!("{}\n", super::text::one_line(scene.name()));
     print_modes(&modes);
     print_axles(v);
     print_criteria(&criteria);

@@ -99,7 +99,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     } else {
         println!(
             "{}: {} steps, {:.2} µs/step",
-            scene.name(),
+            super::text::one_line(scene.name()),
             run.steps,
             run.step_cost_us
         );

@@ -51,7 +51,7 @@ pub struct Args {
     /// CSVs, concatenated in order with one header, equal the whole sweep's CSV.
     #[arg(long, value_name = "I/N")]
     pub shard: Option<String>,
-    /// Worker threads (default: all cores).
+    /// Worker threads (default: all cores; at most 4 per core).
     #[arg(long, value_name = "N")]
     pub threads: Option<usize>,
     /// Leave out the step_cost_us column (wall time, which varies run to run), so that
@@ -119,10 +119,18 @@ fn plan(args: &Args) -> Result<Plan> {
             .into());
         }
     }
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     let threads = match args.threads {
         Some(0) => return Err(UsageError("--threads 0: allowed >= 1".into()).into()),
+        Some(n) if n > MAX_THREADS_PER_CORE * cores => {
+            let cap = MAX_THREADS_PER_CORE * cores;
+            eprintln!(
+                "halfcar: --threads {n} capped at {cap} ({MAX_THREADS_PER_CORE} × {cores} cores): more threads only add start-up and scheduling cost"
+            );
+            cap
+        }
         Some(n) => n,
-        None => std::thread::available_parallelism().map_or(1, |n| n.get()),
+        None => cores,
     };
     // The file's own errors first, with their line and column; the file is read once.
     let doc = SceneDocument::load(&args.scene)?;
@@ -135,6 +143,9 @@ fn plan(args: &Args) -> Result<Plan> {
         sweep,
     })
 }
+
+/// Most worker threads per core `--threads` may start: past the cores they only share them.
+const MAX_THREADS_PER_CORE: usize = 4;
 
 /// Runs the plan's points on its threads, with a progress bar on stderr; returns the
 /// results and the wall time, s.
