@@ -1,0 +1,237 @@
+//! Inputs that pass the type checks and used to hang, panic or print nonsense: each now
+//! finishes, is refused with its key (exit 2) or stops as diverged (exit 3), through the CLI
+//! a user would meet it in. Every run has a time limit many times what it takes.
+
+mod common;
+
+use common::{halfcar_within, json, stderr, temp_scene};
+use std::process::Output;
+use std::time::Duration;
+
+/// Hang guard for one command (a debug build takes a few seconds for the longest here).
+const LIMIT: Duration = Duration::from_secs(120);
+
+/// The paper's car (Table 1, ζ = 0.4) followed by `rest`.
+fn paper_car(rest: &str) -> String {
+    format!(
+        "name = \"paper car\"\n[vehicle]\nmass_kg = 103.5\npitch_inertia_kg_m2 = 64.35\n\
+         [vehicle.front]\ncg_distance_m = 0.708\nstiffness_n_per_m = 9859.46\ndamping_ratio = 0.4\n\
+         [vehicle.rear]\ncg_distance_m = 0.630\nstiffness_n_per_m = 18402.70\ndamping_ratio = 0.4\n{rest}"
+    )
+}
+
+/// Runs `halfcar COMMAND <scene> EXTRA..` on the scene text `text`.
+fn on_scene(command: &str, text: &str, extra: &[&str]) -> Output {
+    let (_dir, path) = temp_scene("scene.toml", text);
+    let mut args = vec![command, path.to_str().unwrap()];
+    args.extend_from_slice(extra);
+    halfcar_within(&args, LIMIT)
+}
+
+/// Asserts exit 2 with every one of `words` in the message.
+fn refused(out: &Output, words: &[&str]) {
+    let err = stderr(out);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    for w in words {
+        assert!(err.contains(w), "expected {w:?} in: {err}");
+    }
+}
+
+/// Asserts exit 3 with every one of `words` in the message.
+fn diverged(out: &Output, words: &[&str]) {
+    let err = stderr(out);
+    assert_eq!(out.status.code(), Some(3), "{err}");
+    for w in ["the engine diverged at t = "].iter().chain(words) {
+        assert!(err.contains(w), "expected {w:?} in: {err}");
+    }
+}
+
+/// A 5 cm bump `at_m` down the road at 100 km/h, the run ending 6 s after the car reaches it,
+/// at a 5 ms step.
+fn bump_at(at_m: f64) -> String {
+    let duration_s = at_m / (100.0 / 3.6) + 6.0;
+    paper_car(&format!(
+        "[run]\nspeed_kmh = 100.0\nduration_s = {duration_s}\ntimestep_s = 0.005\n\
+         [[obstacle]]\nkind = \"bump\"\nat_m = {at_m}\nheight_m = 0.05\nlength_m = 2.0\n"
+    ))
+}
+
+/// Beyond 2048 m the envelope's search once stopped on a tolerance under the spacing of f64
+/// and never ended. The bump at 2100 m now gives the response of the same bump at 100 m: the
+/// road is the same 2000 m (72 s, a whole number of steps) later, so the linear peaks agree
+/// to rounding; the engine, rebased as it drives, to the f32 resolution of its positions
+/// (measured 1.8e-5 in heave and 4.9e-4 in pitch; the bound is 4 times the larger).
+#[test]
+fn a_bump_far_down_the_road_gives_the_response_of_a_near_one() {
+    let near = json(&on_scene("compare", &bump_at(100.0), &["--json"]));
+    let far = json(&on_scene("compare", &bump_at(2100.0), &["--json"]));
+    for model in ["linear", "engine"] {
+        for key in ["peak_heave_m", "peak_pitch_rad"] {
+            let a = near[model][key].as_f64().unwrap();
+            let b = far[model][key].as_f64().unwrap();
+            let rel = ((a - b) / a).abs();
+            eprintln!("{model} {key}: near {a:.6e}, far {b:.6e}, relative difference {rel:.1e}");
+            let bound = if model == "linear" { 1e-9 } else { 2e-3 };
+            assert!(rel < bound, "{model} {key}: {a} against {b}");
+        }
+    }
+}
+
+#[test]
+fn implausible_values_are_refused_with_their_key() {
+    let car = paper_car("[run]\nspeed_kmh = 10.0\nduration_s = 1.0\ntimestep_s = 0.001\n");
+    let cases = [
+        (
+            "mass_kg = 103.5",
+            "mass_kg = 1e80",
+            "`vehicle.mass_kg` = 1e80",
+        ),
+        (
+            "stiffness_n_per_m = 9859.46",
+            "stiffness_n_per_m = 1e308",
+            "`vehicle.front.stiffness_n_per_m` = 1e308",
+        ),
+        (
+            "pitch_inertia_kg_m2 = 64.35",
+            "pitch_inertia_kg_m2 = 1e-320",
+            "`vehicle.pitch_inertia_kg_m2` = 1e-320",
+        ),
+    ];
+    for (from, to, words) in cases {
+        let out = on_scene("modes", &car.replacen(from, to, 1), &[]);
+        refused(&out, &[words, "allowed"]);
+    }
+    let ramp = format!(
+        "{car}[[obstacle]]\nkind = \"ramp\"\nat_m = 1.0\nheight_m = 1e308\nlength_m = 2.0\n"
+    );
+    refused(
+        &on_scene("compare", &ramp, &[]),
+        &["`obstacle.0.height_m` = 1e308", "allowed"],
+    );
+}
+
+#[test]
+fn a_profile_far_beyond_the_plausible_road_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("road.csv"),
+        "x_m,height_m\n0,0\n1e300,0.1\n",
+    )
+    .unwrap();
+    let scene = paper_car(
+        "[run]\nspeed_kmh = 10.0\nduration_s = 1.0\ntimestep_s = 0.001\n\
+         [[obstacle]]\nkind = \"profile\"\nfile = \"road.csv\"\n",
+    );
+    let path = dir.path().join("scene.toml");
+    std::fs::write(&path, scene).unwrap();
+    let out = halfcar_within(&["linear", path.to_str().unwrap()], LIMIT);
+    refused(&out, &["road.csv", "1e300", "allowed"]);
+}
+
+#[test]
+fn too_many_obstacles_or_frequency_points_are_refused() {
+    let bump = "[[obstacle]]\nkind = \"bump\"\nat_m = 1.0\nheight_m = 0.01\nlength_m = 1.0\n";
+    let run = "[run]\nspeed_kmh = 10.0\nduration_s = 1.0\ntimestep_s = 0.001\n";
+    let many = paper_car(&format!("{run}{}", bump.repeat(10_001)));
+    refused(
+        &on_scene("linear", &many, &[]),
+        &["10001", "at most 10000 obstacles"],
+    );
+    let out = on_scene("frf", &paper_car(run), &["--points", "1000000"]);
+    refused(&out, &["--points 1000000", "at most 100000"]);
+}
+
+/// The envelope indexes its shapes along the road: the linear model over 10 000 bumps (the
+/// most a scene may hold) finishes well inside the limit, where 1e5 bumps once took minutes.
+#[test]
+fn ten_thousand_bumps_finish() {
+    let bumps: String = (0..10_000)
+        .map(|i| {
+            format!(
+                "[[obstacle]]\nkind = \"bump\"\nat_m = {}\nheight_m = 0.01\nlength_m = 1.0\n",
+                1.0 + 2.0 * i as f64
+            )
+        })
+        .collect();
+    let scene = paper_car(&format!(
+        "[run]\nspeed_kmh = 72.0\nduration_s = 1000.0\ntimestep_s = 0.01\n{bumps}"
+    ));
+    let v = json(&on_scene("linear", &scene, &["--json"]));
+    // Bumps every 2 m at 20 m/s: a 10 Hz input, far above the body modes; the car moves.
+    let peak = v["peak_heave_m"].as_f64().unwrap();
+    assert!(peak.is_finite() && peak.abs() > 1e-4, "{peak}");
+}
+
+/// A wheel of 1 µg: the contact cannot hold it against the suspension, and it used to fall
+/// 95 m through the road with exit 0.
+#[test]
+fn a_wheel_through_the_road_is_divergence() {
+    let scene = paper_car(
+        "[run]\nspeed_kmh = 20.0\nduration_s = 1.0\ntimestep_s = 0.001\n\
+         [[obstacle]]\nkind = \"log\"\nat_m = 1.0\ndiameter_m = 0.4\n",
+    )
+    .replacen(
+        "cg_distance_m = 0.708",
+        "cg_distance_m = 0.708\nwheel_mass_kg = 1e-6",
+        1,
+    );
+    diverged(
+        &on_scene("run", &scene, &[]),
+        &["front wheel", "into the road"],
+    );
+}
+
+/// A chassis of 1 µg on the paper's springs: the log throws it end over end.
+#[test]
+fn a_chassis_turned_over_is_divergence() {
+    let scene = paper_car(
+        "[run]\nspeed_kmh = 20.0\nduration_s = 1.0\ntimestep_s = 0.001\n\
+         [[obstacle]]\nkind = \"log\"\nat_m = 1.0\ndiameter_m = 0.4\n",
+    )
+    .replacen("mass_kg = 103.5", "mass_kg = 1e-6", 1);
+    diverged(&on_scene("run", &scene, &[]), &["chassis turned over"]);
+}
+
+/// On a flat road the linear response is 0: its range is floored at 5 mm / 5 mrad, and the
+/// engine's 0.09 mm of contact sag is well inside the verdict's 5 %.
+#[test]
+fn a_flat_road_is_valid() {
+    let scene = paper_car("[run]\nspeed_kmh = 20.0\nduration_s = 2.0\ntimestep_s = 0.001\n");
+    let v = json(&on_scene("compare", &scene, &["--json"]));
+    let heave = v["nrmse_heave"].as_f64().unwrap();
+    let pitch = v["nrmse_pitch"].as_f64().unwrap();
+    eprintln!(
+        "flat road: NRMSE heave {:.2} %, pitch {:.2} %",
+        100.0 * heave,
+        100.0 * pitch
+    );
+    assert!(heave < 0.05 && pitch < 0.05);
+    assert_eq!(v["linear_valid"], true);
+}
+
+#[test]
+fn sweep_threads_are_capped_at_four_per_core() {
+    let scene = paper_car("[run]\nspeed_kmh = 20.0\nduration_s = 0.1\ntimestep_s = 0.001\n");
+    let out = on_scene(
+        "sweep",
+        &scene,
+        &["--set", "run.speed_kmh=10,20", "--threads", "10000"],
+    );
+    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(0), "{err}");
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    assert!(
+        err.contains(&format!("--threads 10000 capped at {}", 4 * cores)),
+        "{err}"
+    );
+}
+
+#[test]
+fn control_characters_in_a_name_are_escaped_on_the_terminal() {
+    let scene = paper_car("[run]\nspeed_kmh = 0.0\nduration_s = 0.1\ntimestep_s = 0.001\n")
+        .replacen("paper car", "car \\u001b[2J\\u0007", 1);
+    let out = on_scene("modes", &scene, &[]);
+    let text = common::ok(&out);
+    assert!(text.starts_with("car \\u{1b}[2J\\u{7}\n"), "{text}");
+    assert!(!text.contains('\u{1b}') && !text.contains('\u{7}'));
+}
