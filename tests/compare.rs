@@ -319,3 +319,46 @@ fn cli_compare_record_has_the_linear_prediction() {
     // 3 s at 50 Hz: ticks 0, 20 ms, …, 3000 ms.
     assert_eq!(signals, 151);
 }
+
+/// The paper's pulse as a road (`scenes/baja-paper.toml`): leaving the 0.4 m spike, the front
+/// wheel breaks contact five times in 15 ms (0.507, 0.510, 0.513, 0.516 s for 1–2 ms each,
+/// then 0.522 s for the long flight; `halfcar run` before the merge rule), touching down for
+/// 1–4 steps in between. That is one bounce: one lift-off with 4 brief touches and one line in
+/// the verdict, beside the separate 7 mm hop at 0.46 s (41 ms earlier).
+#[test]
+fn front_wheel_chatter_on_the_paper_pulse_is_one_bounce() {
+    let out = halfcar(&["compare", "scenes/baja-paper.toml", "--json"]);
+    assert_eq!(out.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let front: Vec<&serde_json::Value> = v["lift_off"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|l| l["wheel"] == "front")
+        .collect();
+    let span =
+        |l: &serde_json::Value| (l["start_s"].as_f64().unwrap(), l["end_s"].as_f64().unwrap());
+    assert_eq!(front.len(), 2, "{front:?}");
+    let (hop, bounce) = (span(front[0]), span(front[1]));
+    assert!(hop.0 > 0.45 && hop.1 < 0.47, "{hop:?}");
+    assert!(
+        (bounce.0 - 0.507).abs() < 1.5e-3 && bounce.1 > 1.3,
+        "{bounce:?}"
+    );
+    assert_eq!(front[1]["touches"], 4);
+    assert_eq!(front[0]["touches"], 0);
+    let reasons: Vec<&str> = v["reasons"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r.as_str().unwrap())
+        .collect();
+    let lines: Vec<&&str> = reasons
+        .iter()
+        .filter(|r| r.starts_with("front wheel airborne 0.5"))
+        .collect();
+    assert_eq!(
+        lines,
+        [&"front wheel airborne 0.51–1.40 s, 102.5 cm, 4 brief touches"]
+    );
+}

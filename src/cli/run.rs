@@ -46,6 +46,7 @@ pub fn summary(run: &EngineRun) -> Value {
                 "start_s": l.start_s,
                 "end_s": l.end_s,
                 "max_gap_m": l.max_gap_m,
+                "touches": l.touches,
             })
         })
         .collect();
@@ -108,8 +109,12 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                 .map_or("not settled".to_string(), |t| format!("{t:.3} s"))
         );
         for l in &run.lift_off {
+            let touches = match l.touches {
+                0 => String::new(),
+                n => format!(", {n} brief touch{}", if n == 1 { "" } else { "es" }),
+            };
             println!(
-                "lift-off {:5} {:.3}..{:.3} s, max gap {:.4} m",
+                "lift-off {:5} {:.3}..{:.3} s, max gap {:.4} m{touches}",
                 l.wheel.name(),
                 l.start_s,
                 l.end_s,

@@ -101,6 +101,9 @@ pub struct LiftOffJson {
     pub end_s: f64,
     /// Largest gap to the road below, m.
     pub max_gap_m: f64,
+    /// Brief touches of the road inside the interval
+    /// ([`LiftOff::touches`](crate::engine::LiftOff::touches)).
+    pub touches: usize,
 }
 
 impl From<&LiftOff> for LiftOffJson {
@@ -110,6 +113,7 @@ impl From<&LiftOff> for LiftOffJson {
             start_s: l.start_s,
             end_s: l.end_s,
             max_gap_m: l.max_gap_m,
+            touches: l.touches,
         }
     }
 }
@@ -142,8 +146,13 @@ pub(super) fn metrics(
 
     let mut reasons = Vec::new();
     for l in &lift_off {
+        let touches = match l.touches {
+            0 => String::new(),
+            1 => ", 1 brief touch".to_string(),
+            n => format!(", {n} brief touches"),
+        };
         reasons.push(format!(
-            "{} wheel airborne {:.2}–{:.2} s, {:.1} cm",
+            "{} wheel airborne {:.2}–{:.2} s, {:.1} cm{touches}",
             l.wheel,
             l.start_s,
             l.end_s,

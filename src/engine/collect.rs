@@ -24,11 +24,28 @@ pub enum Columns {
 /// `docs/models.md`).
 pub const LIFT_OFF_MIN_GAP_M: f64 = 1e-3;
 
+/// Fewest steps back in contact that end a lift-off. A wheel that touches the road for fewer
+/// steps between two lift-offs has bounced, not landed: the two are one lift-off, and the
+/// touch is counted in [`LiftOff::touches`]. Leaving the paper's 0.4 m pulse at 20 km/h, the
+/// front wheel touches four times for 1–4 steps within 15 ms at the 1 ms step.
+pub const LIFT_OFF_MERGE_STEPS: usize = 5;
+
 /// Keeps a contact-free interval as lift-off if the wheel really left the road
-/// ([`LIFT_OFF_MIN_GAP_M`]).
-fn close(closed: &mut Vec<LiftOff>, l: LiftOff) {
-    if l.max_gap_m >= LIFT_OFF_MIN_GAP_M {
-        closed.push(l);
+/// ([`LIFT_OFF_MIN_GAP_M`]), joined to the wheel's previous lift-off if it landed for fewer
+/// than [`LIFT_OFF_MERGE_STEPS`] steps in between.
+fn close(closed: &mut Vec<LiftOff>, l: LiftOff, timestep_s: f64) {
+    if l.max_gap_m < LIFT_OFF_MIN_GAP_M {
+        return;
+    }
+    // Half a step of slack: the times are multiples of the step, up to rounding.
+    let merge_s = (LIFT_OFF_MERGE_STEPS as f64 - 0.5) * timestep_s;
+    match closed.last_mut() {
+        Some(prev) if l.start_s - prev.end_s < merge_s => {
+            prev.end_s = l.end_s;
+            prev.max_gap_m = prev.max_gap_m.max(l.max_gap_m);
+            prev.touches += 1 + l.touches;
+        }
+        _ => closed.push(l),
     }
 }
 
@@ -39,6 +56,7 @@ pub(super) struct Collector {
     radius_m: [f64; 2],
     open: [Option<LiftOff>; 2],
     closed: [Vec<LiftOff>; 2],
+    timestep_s: f64,
     /// Keep every column ([`Columns::All`]).
     all: bool,
 }
@@ -79,6 +97,7 @@ impl Collector {
             ],
             open: [None, None],
             closed: [Vec::new(), Vec::new()],
+            timestep_s: scene.run.timestep_s,
             all,
         }
     }
@@ -115,7 +134,7 @@ impl Collector {
         if w.in_contact {
             if let Some(mut l) = self.open[i].take() {
                 l.end_s = t_s;
-                close(&mut self.closed[i], l);
+                close(&mut self.closed[i], l, self.timestep_s);
             }
         } else {
             let gap = ground::gap_m(&self.road, w.x_m, w.y_m, self.radius_m[i]).max(0.0);
@@ -124,6 +143,7 @@ impl Collector {
                 start_s: t_s,
                 end_s: t_s,
                 max_gap_m: 0.0,
+                touches: 0,
             });
             l.max_gap_m = l.max_gap_m.max(gap);
             l.end_s = t_s;
@@ -140,7 +160,7 @@ impl Collector {
     ) -> EngineRun {
         for i in 0..2 {
             if let Some(l) = self.open[i].take() {
-                close(&mut self.closed[i], l);
+                close(&mut self.closed[i], l, self.timestep_s);
             }
         }
         let [front, rear] = self.closed;
@@ -150,5 +170,42 @@ impl Collector {
         self.run.climbed = climbed;
         self.run.rear_input_start_s = rear_input_start_s;
         self.run
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn flight(start_s: f64, end_s: f64, max_gap_m: f64) -> LiftOff {
+        LiftOff {
+            wheel: AxleId::Front,
+            start_s,
+            end_s,
+            max_gap_m,
+            touches: 0,
+        }
+    }
+
+    /// At a 1 ms step: back on the road for 4 steps joins two lift-offs, for 5 it does not,
+    /// and an interval without a 1 mm gap is dropped whatever its neighbours.
+    #[test]
+    fn brief_touches_join_lift_offs() {
+        let dt = 1e-3;
+        let mut closed = Vec::new();
+        close(&mut closed, flight(0.100, 0.101, 2e-3), dt);
+        close(&mut closed, flight(0.105, 0.110, 3e-3), dt); // 4 steps in contact
+        close(&mut closed, flight(0.112, 0.113, 0.5e-3), dt); // no real gap
+        close(&mut closed, flight(0.115, 0.120, 1e-3), dt); // 5 steps after 0.110
+        assert_eq!(
+            closed,
+            vec![
+                LiftOff {
+                    touches: 1,
+                    ..flight(0.100, 0.110, 3e-3)
+                },
+                flight(0.115, 0.120, 1e-3)
+            ]
+        );
     }
 }

@@ -46,7 +46,7 @@ mod sample;
 mod suspension;
 mod world;
 
-pub use collect::{Columns, LIFT_OFF_MIN_GAP_M};
+pub use collect::{Columns, LIFT_OFF_MERGE_STEPS, LIFT_OFF_MIN_GAP_M};
 pub use divergence::DIVERGENCE_DISTANCE_M;
 pub use origin::REBASE_AT_M;
 pub use sample::{EngineRun, LiftOff, Sample, WheelSample, WheelSeries};

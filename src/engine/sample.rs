@@ -64,7 +64,8 @@ impl Sample {
     }
 }
 
-/// An interval in which a wheel touches nothing.
+/// An interval in which a wheel touches nothing, but for touches shorter than
+/// [`LIFT_OFF_MERGE_STEPS`](super::LIFT_OFF_MERGE_STEPS) steps.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LiftOff {
     /// Which wheel.
@@ -75,6 +76,9 @@ pub struct LiftOff {
     pub end_s: f64,
     /// Largest distance between the wheel and the road surface in the interval, m.
     pub max_gap_m: f64,
+    /// Brief touches of the road inside the interval, each shorter than
+    /// [`LIFT_OFF_MERGE_STEPS`](super::LIFT_OFF_MERGE_STEPS) steps (0: one clean flight).
+    pub touches: usize,
 }
 
 /// One wheel's time series; every column has `steps + 1` values.
