@@ -101,3 +101,45 @@ fn modes_table_and_usage_errors() {
     );
     assert_eq!(halfcar(&["--help"]).status.code(), Some(0));
 }
+
+/// The paper's ride classes (comfort 1–1.5, race 1.67–2.1, high-performance 2.1–2.9 Hz) are
+/// shown, not graded one by one: the paper's car (pitch 2.023 Hz, bounce 2.765 Hz) is race in
+/// pitch and high-performance race in bounce, and passes every frequency check it is graded on.
+#[test]
+fn ride_classes_are_shown_beside_the_graded_frequency_checks() {
+    let out = halfcar(&["modes", "scenes/baja-paper.toml", "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let criteria = v["criteria"].as_array().unwrap();
+    let hz: Vec<&serde_json::Value> = criteria.iter().filter(|c| c["unit"] == "Hz").collect();
+    assert_eq!(
+        hz.len(),
+        4,
+        "span and overturn limit for each body mode: {hz:?}"
+    );
+    assert!(hz.iter().all(|c| c["pass"] == true), "{hz:?}");
+    let classes: Vec<&str> = hz.iter().filter_map(|c| c["class"].as_str()).collect();
+    assert_eq!(classes, ["race", "high-performance race"]);
+    let table: Vec<(&str, Vec<&str>)> = v["ride_classes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|k| {
+            let modes = k["modes"].as_array().unwrap();
+            (
+                k["class"].as_str().unwrap(),
+                modes.iter().map(|m| m.as_str().unwrap()).collect(),
+            )
+        })
+        .collect();
+    assert_eq!(
+        table,
+        [
+            ("comfort", vec![]),
+            ("race", vec!["pitch"]),
+            ("high-performance race", vec!["bounce"])
+        ]
+    );
+    let text = String::from_utf8(halfcar(&["modes", "scenes/baja-paper.toml"]).stdout).unwrap();
+    assert!(text.contains("ride class: race") && text.contains("ride classes (informative"));
+    assert!(!text.contains("comfort band 1–1.5 Hz"), "{text}");
+}

@@ -28,6 +28,7 @@ pub fn run(args: Args) -> Result<()> {
             "axles": {"front": axle_json(v, AxleId::Front), "rear": axle_json(v, AxleId::Rear)},
             "criteria": criteria,
             "scene": scene.name(),
+            "ride_classes": criteria::ride_classes(&modes),
         }));
         return Ok(());
     }
@@ -35,6 +36,7 @@ pub fn run(args: Args) -> Result<()> {
     print_modes(&modes);
     print_axles(v);
     print_criteria(&criteria);
+    print_ride_classes(&modes);
     Ok(())
 }
 
@@ -137,8 +139,11 @@ fn print_criteria(criteria: &[Criterion]) {
             (None, Some(b)) => format!("<= {b}"),
             (None, None) => "any".into(),
         };
+        let class = c
+            .class
+            .map_or(String::new(), |k| format!(", ride class: {k}"));
         println!(
-            "  [{}] {}: {:.3} {} (allowed {})\n         source: {}",
+            "  [{}] {}: {:.3} {} (allowed {}){class}\n         source: {}",
             if c.pass { "pass" } else { "FAIL" },
             c.name,
             c.value,
@@ -146,5 +151,18 @@ fn print_criteria(criteria: &[Criterion]) {
             range,
             c.source
         );
+    }
+}
+
+/// The paper's ride classes, informative: a car falls in one, it cannot meet them all.
+fn print_ride_classes(modes: &[Mode]) {
+    println!("\nride classes (informative, not graded):");
+    for k in criteria::ride_classes(modes) {
+        let modes = if k.modes.is_empty() {
+            "-".to_string()
+        } else {
+            k.modes.join(", ")
+        };
+        println!("  {:<22} {}–{} Hz: {modes}", k.class, k.min_hz, k.max_hz);
     }
 }
