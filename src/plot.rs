@@ -5,6 +5,10 @@
 //! Text uses DejaVu Sans, embedded in the binary (`assets/fonts`, Bitstream Vera / DejaVu
 //! licence), so figures look the same on any machine without system fonts.
 
+mod smooth;
+
+pub(crate) use smooth::smooth_line;
+
 use crate::output::{write_atomic, WriteError};
 use image::ImageEncoder;
 use plotters::coord::Shift;
@@ -133,6 +137,25 @@ pub(crate) fn draw_legend<'a, DB: DrawingBackend + 'a, CT: plotters::coord::Coor
         .border_style(BLACK.mix(0.4))
         .draw()
         .map_err(de)
+}
+
+/// A tick label: three significant digits, no trailing zeros; "0" for what is 0 up to
+/// rounding (a tick computed as a multiple of its step can land 1e-17 off).
+pub(crate) fn tick(v: f64) -> String {
+    let a = v.abs();
+    if a < 1e-12 {
+        return "0".into();
+    }
+    if !(1e-3..1e5).contains(&a) {
+        return format!("{v:.2e}");
+    }
+    let digits = (2 - a.log10().floor() as i32).clamp(0, 6) as usize;
+    let s = format!("{v:.digits$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
 }
 
 /// Stringifies a plotters drawing error.

@@ -2,8 +2,8 @@
 
 use super::UsageError;
 use anyhow::{Context, Result};
-use halfcar::compare::CompareFigure;
 use halfcar::compare::{compare, compare_run, CompareOptions, Comparison};
+use halfcar::compare::{linear_input_name, CompareFigure};
 use halfcar::engine;
 use halfcar::linear::response::respond;
 use halfcar::plot;
@@ -107,10 +107,11 @@ pub fn run(args: Args) -> Result<()> {
     if let Some(path) = &args.plot {
         plot::render(
             path,
-            (1400, 900),
+            (1400, 1150),
             &CompareFigure {
                 comparison: &c,
                 title: scene.name(),
+                linear_input: linear_input_name(scene),
             },
         )
         .with_context(|| format!("plot for {}", args.scene.display()))?;

@@ -24,7 +24,7 @@
 mod figure;
 mod metrics;
 
-pub use figure::CompareFigure;
+pub use figure::{linear_input_name, CompareFigure};
 pub use metrics::{CompareOptions, LiftOffJson, Metrics, ModelSummary};
 
 use crate::engine::{self, EngineError, EngineRun};

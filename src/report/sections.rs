@@ -4,7 +4,7 @@
 use super::figures::{ComfortFigure, FrfFigure, ModeShapesFigure, RoadInputFigure};
 use super::html::{esc, img, num};
 use super::{time_criteria, ComfortRun, Report, ReportError, COMFORT_SKIP_S, COMFORT_TIMESTEP_S};
-use crate::compare::{CompareFigure, ModelSummary};
+use crate::compare::{linear_input_name, CompareFigure, ModelSummary};
 use crate::criteria::Criterion;
 use crate::linear::frf::{notches_hz, FrequencyResponse};
 use crate::plot;
@@ -233,10 +233,11 @@ fn road_input(h: &mut String, r: &Report) -> Result<(), ReportError> {
 fn response(h: &mut String, r: &Report) -> Result<(), ReportError> {
     let c = &r.comparison;
     let fig = plot::png_bytes(
-        (1200, 800),
+        (1200, 1000),
         &CompareFigure {
             comparison: c,
             title: &r.scene.name,
+            linear_input: linear_input_name(&r.scene),
         },
     )?;
     let _ = writeln!(h, "<figure>{}<figcaption>Heave and pitch: the Rapier engine model beside the linear model (fed the road envelope, and fed the engine's measured wheel paths).</figcaption></figure>", img(&fig, "engine beside linear"));

@@ -2,9 +2,9 @@
 //! where it is NaN, the lift-off and `linear_valid` boundaries, a dot on valid cells, and a
 //! side panel with the colour bar and the legend.
 
-use super::scale::{edges, span, tick, viridis, Scale};
+use super::scale::{edges, span, viridis, Scale};
 use super::{label_of, Chart, SweepFigure, BOUNDARY, LIFT_OFF, LIFT_OFF_GAP_M, NAN_GREY};
-use crate::plot::de;
+use crate::plot::{de, tick};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 

@@ -1,9 +1,9 @@
 //! The line plot of one swept key: the metric against the key, each point marked valid (dot)
 //! or not (cross), NaN points as grey crosses along the bottom.
 
-use super::scale::{edges, span, tick, Scale};
+use super::scale::{edges, span, Scale};
 use super::{label_of, Chart, SweepFigure, LIFT_OFF, NAN_GREY};
-use crate::plot::{de, draw_legend};
+use crate::plot::{de, draw_legend, tick};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 

@@ -130,24 +130,6 @@ impl Scale {
     }
 }
 
-/// A tick label: three significant digits, no trailing zeros.
-pub(super) fn tick(v: f64) -> String {
-    if v == 0.0 {
-        return "0".into();
-    }
-    let a = v.abs();
-    if !(1e-3..1e5).contains(&a) {
-        return format!("{v:.2e}");
-    }
-    let digits = (2 - a.log10().floor() as i32).clamp(0, 6) as usize;
-    let s = format!("{v:.digits$}");
-    if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        s
-    }
-}
-
 /// Cell edges around sorted-or-not values: midpoints between neighbours, the ends extended
 /// by half the neighbouring gap. Returns edges in the values' order (len + 1 of them).
 pub(super) fn edges(values: &[f64]) -> Vec<f64> {
@@ -182,6 +164,7 @@ pub(super) fn span(e: &[f64]) -> std::ops::Range<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::plot::tick;
 
     #[test]
     fn units_from_names() {
