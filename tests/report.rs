@@ -190,3 +190,61 @@ fn report_usage_errors_exit_2() {
     assert_eq!(missing.status.code(), Some(2));
     assert!(!dir.path().join("report.html").exists());
 }
+
+/// The text of the section `id` of `html`: from its heading to the next.
+fn section<'a>(html: &'a str, id: &str) -> &'a str {
+    let start = html.find(&format!("<h2 id=\"{id}\">")).unwrap();
+    let rest = &html[start + 4..];
+    &rest[..rest.find("<h2 ").unwrap_or(rest.len())]
+}
+
+/// The words around the paper's numbers (`scenes/baja-paper.toml`): the prescribed 0.280 s lag
+/// beside the road's wheelbase/V = 1.338 m / 5.556 m/s = 0.241 s wherever either is given; the
+/// pulse as the engine meets it, a road spike 0.4 m high and V·π/ω = 0.2 m long; the linear
+/// input named as it is; the ride class beside the graded frequency checks; and every pitch
+/// line saying which model it is about.
+#[test]
+fn report_names_the_input_the_class_and_the_model_of_each_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/baja-paper.toml");
+    let run = halfcar()
+        .arg("report")
+        .arg(&scene)
+        .arg("--out")
+        .arg(dir.path())
+        .args(["--comfort-duration-s", "8"])
+        .output()
+        .unwrap();
+    assert!(run.status.success());
+    let html = std::fs::read_to_string(dir.path().join("report.html")).unwrap();
+    let spike = "road spike 0.400 m high and 0.200 m long";
+    for id in ["vehicle", "road-input"] {
+        let s = section(&html, id);
+        assert!(s.contains(spike), "{id}: {s}");
+        assert!(s.contains("0.280 s") && s.contains("0.241 s"), "{id}: {s}");
+    }
+    let frf = section(&html, "frf");
+    assert!(frf.contains("0.241 s") && frf.contains("0.280 s"), "{frf}");
+    let response = section(&html, "response");
+    assert!(response.contains("<th>linear (prescribed pulse)</th>"));
+    assert!(response.contains(spike) && response.contains("466.13 %"));
+    assert!(
+        !html.contains("envelope)</th>"),
+        "the pulse is not a road envelope"
+    );
+    let criteria = section(&html, "criteria");
+    assert!(criteria.contains("ride class: <b>race</b>"));
+    assert!(criteria.contains("ride class: <b>high-performance race</b>"));
+    assert!(
+        !criteria.contains("comfort band"),
+        "no band graded on its own"
+    );
+    assert!(criteria.contains("linear model's peak pitch within the small-angle limit"));
+    assert!(criteria.contains("The engine (Rapier) pitches at most 59.34°, beyond"));
+    let verdict = section(&html, "verdict");
+    assert!(verdict.contains("<li>engine (Rapier): pitch 59.3° &gt; 10.0°"));
+    assert!(verdict.contains(
+        "<li>engine against the linear model (prescribed pulse): NRMSE of heave 466.1 %"
+    ));
+    assert!(verdict.contains("front wheel airborne 0.51–1.40 s, 102.5 cm, 4 brief touches"));
+}

@@ -59,7 +59,7 @@ enum Quantity {
 
 impl Quantity {
     /// The quantity in a response, SI units.
-    fn of<'r>(self, r: &'r LinearResponse) -> &'r [f64] {
+    fn of(self, r: &LinearResponse) -> &[f64] {
         match self {
             Quantity::Heave => &r.heave_m,
             Quantity::Pitch => &r.pitch_rad,

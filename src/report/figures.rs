@@ -3,8 +3,9 @@
 use crate::comfort;
 use crate::linear::frf::FrequencyResponse;
 use crate::linear::Mode;
-use crate::plot::{de, draw_legend, Figure};
+use crate::plot::{de, draw_legend, smooth_line, tick, Figure};
 use crate::vehicle::Vehicle;
+use plotters::coord::combinators::{LogCoord, WithKeyPoints};
 use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
@@ -35,6 +36,26 @@ fn range(data: &[&[f64]]) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
+/// The tick values of a log axis from `lo` to `hi`: every decade, with 2 and 5 between when
+/// the axis spans at most three decades.
+fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
+    let steps: &[f64] = if hi / lo <= 1000.0 {
+        &[1.0, 2.0, 5.0]
+    } else {
+        &[1.0]
+    };
+    let (d0, d1) = (lo.log10().floor() as i32, hi.log10().ceil() as i32);
+    (d0..=d1)
+        .flat_map(|d| steps.iter().map(move |m| m * 10f64.powi(d)))
+        .filter(|v| *v >= lo * (1.0 - 1e-9) && *v <= hi * (1.0 + 1e-9))
+        .collect()
+}
+
+/// A log axis from `lo` to `hi` labelled at [`log_ticks`].
+fn log_axis(lo: f64, hi: f64) -> WithKeyPoints<LogCoord<f64>> {
+    (lo..hi).log_scale().with_key_points(log_ticks(lo, hi))
+}
+
 /// Draws the axes of `chart` with their descriptions, labels `label_px` and descriptions
 /// `desc_px` high, and no fine grid.
 fn mesh<DB, X, Y>(
@@ -44,13 +65,15 @@ fn mesh<DB, X, Y>(
 ) -> Result<(), String>
 where
     DB: DrawingBackend,
-    X: Ranged + ValueFormatter<X::ValueType>,
-    Y: Ranged + ValueFormatter<Y::ValueType>,
+    X: Ranged<ValueType = f64> + ValueFormatter<f64>,
+    Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
 {
     chart
         .configure_mesh()
         .x_desc(x_desc)
         .y_desc(y_desc)
+        .x_label_formatter(&|v| tick(*v))
+        .y_label_formatter(&|v| tick(*v))
         .label_style(("sans-serif", label_px))
         .axis_desc_style(("sans-serif", desc_px))
         .light_line_style(WHITE.mix(0.0))
@@ -68,10 +91,10 @@ fn panel<'a, DB, X, Y>(
 ) -> Result<Chart<'a, DB, X::CoordDescType, Y::CoordDescType>, String>
 where
     DB: DrawingBackend,
-    X: AsRangedCoord,
-    Y: AsRangedCoord,
-    X::CoordDescType: ValueFormatter<X::Value>,
-    Y::CoordDescType: ValueFormatter<Y::Value>,
+    X: AsRangedCoord<Value = f64>,
+    Y: AsRangedCoord<Value = f64>,
+    X::CoordDescType: Ranged<ValueType = f64> + ValueFormatter<f64>,
+    Y::CoordDescType: Ranged<ValueType = f64> + ValueFormatter<f64>,
 {
     let mut chart = ChartBuilder::on(area)
         .margin(10)
@@ -290,16 +313,8 @@ impl Figure for RoadInputFigure<'_> {
             .map_err(de)?;
         mesh(&mut chart, ("time, s", "wheel-centre input, m"), (14, 16))?;
         for (d, color, label) in [(self.front_m, BLUE, "front"), (self.rear_m, ORANGE, "rear")] {
-            chart
-                .draw_series(LineSeries::new(
-                    self.t_s.iter().copied().zip(d.iter().copied()),
-                    color.stroke_width(2),
-                ))
-                .map_err(de)?
-                .label(label)
-                .legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 24, y)], color.stroke_width(3))
-                });
+            let points = self.t_s.iter().copied().zip(d.iter().copied());
+            smooth_line(&mut chart, points, color, 2, Some(label))?;
         }
         draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 14)?;
         Ok(())
@@ -314,6 +329,8 @@ pub struct FrfFigure<'a> {
     pub heave_notches_hz: &'a [f64],
     /// Notch frequencies of the pitch gain, Hz.
     pub pitch_notches_hz: &'a [f64],
+    /// The modes whose natural frequencies are marked.
+    pub modes: &'a [Mode],
     /// Title.
     pub title: &'a str,
 }
@@ -344,19 +361,19 @@ impl Figure for FrfFigure<'_> {
             ),
         ];
         for (panel, (ylabel, gain, notches)) in panels.iter().zip(series.iter()) {
-            draw_gain(panel, &f, ylabel, gain, notches)?;
+            draw_gain(panel, (&f, gain), ylabel, notches, self.modes)?;
         }
         Ok(())
     }
 }
 
-/// One gain over frequency `f`, Hz, with its notches marked.
+/// One gain over frequency, Hz, with its notches and the modes' natural frequencies marked.
 fn draw_gain<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    f: &[f64],
+    (f, gain): (&[f64], &[f64]),
     ylabel: &str,
-    gain: &[f64],
     notches: &[f64],
+    modes: &[Mode],
 ) -> Result<(), String> {
     let (f_lo, f_hi) = (
         f.first().copied().unwrap_or(0.1),
@@ -365,20 +382,54 @@ fn draw_gain<DB: DrawingBackend>(
     let hi = gain.iter().fold(0.0f64, |m, v| m.max(*v)) * 1.08 + 1e-12;
     let mut chart = panel(
         area,
-        (f_lo..f_hi).log_scale(),
+        log_axis(f_lo, f_hi),
         0.0..hi,
         ("frequency, Hz", ylabel),
     )?;
-    chart
-        .draw_series(LineSeries::new(
-            f.iter().copied().zip(gain.iter().copied()),
-            BLUE.stroke_width(2),
-        ))
-        .map_err(de)?
-        .label("gain (wheelbase delay at the scene speed)")
-        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], BLUE.stroke_width(3)));
+    smooth_line(
+        &mut chart,
+        f.iter().copied().zip(gain.iter().copied()),
+        BLUE,
+        3,
+        Some("gain (wheelbase delay at the scene speed)"),
+    )?;
     vertical_marks(&mut chart, notches, (0.0, hi), "wheelbase notch")?;
+    mode_marks(&mut chart, modes, (0.0, hi))?;
     draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 13)
+}
+
+/// A dashed grey line at each mode's natural frequency from `lo` to `hi`, named at the top.
+fn mode_marks<'a, DB, X, Y>(
+    chart: &mut Chart<'a, DB, X, Y>,
+    modes: &[Mode],
+    (lo, hi): (f64, f64),
+) -> Result<(), String>
+where
+    DB: DrawingBackend + 'a,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    let style = BLACK.mix(0.55).stroke_width(2);
+    for (i, m) in modes.iter().enumerate() {
+        let f = m.frequency_hz;
+        let s = chart
+            .draw_series(DashedLineSeries::new([(f, lo), (f, hi)], 6, 4, style))
+            .map_err(de)?;
+        if i == 0 {
+            s.label("natural frequency of a mode")
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], style));
+        }
+        // Alternate the heights of the names, so two close modes keep both legible.
+        let y = hi - (hi - lo) * (0.04 + 0.1 * (i % 2) as f64);
+        chart
+            .draw_series(std::iter::once(Text::new(
+                format!(" {} {:.2} Hz", m.kind.name(), f),
+                (f, y),
+                ("sans-serif", 13),
+            )))
+            .map_err(de)?;
+    }
+    Ok(())
 }
 
 /// Ride comfort on a random road: the road under the front wheel, the seat acceleration
@@ -482,8 +533,8 @@ impl ComfortFigure<'_> {
     ) -> Result<(), String> {
         let mut chart = panel(
             area,
-            (0.1f64..200.0).log_scale(),
-            (0.01f64..2.0).log_scale(),
+            log_axis(0.1, 200.0),
+            log_axis(0.01, 2.0),
             ("frequency, Hz", "|W_k| (ISO 2631-1)"),
         )?;
         let curve: Vec<(f64, f64)> = (0..=400)

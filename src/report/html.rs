@@ -23,8 +23,20 @@ pub fn to_html(r: &Report) -> Result<String, ReportError> {
     }
     h.push_str("</nav>\n");
     for ((id, title), section) in SECTIONS.into_iter().zip(WRITERS) {
-        let _ = writeln!(h, "<h2 id=\"{id}\">{title}</h2>");
-        section(&mut h, r)?;
+        let mut body = String::new();
+        section(&mut body, r)?;
+        let heading = format!("<h2 id=\"{id}\">{title}</h2>\n");
+        // In print the heading stays on the page of the section's first figure (`div.keep`).
+        match body.find("</figure>") {
+            Some(at) => {
+                let (head, rest) = body.split_at(at + "</figure>".len());
+                let _ = write!(h, "<div class=\"keep\">{heading}{head}</div>{rest}");
+            }
+            None => {
+                h.push_str(&heading);
+                h.push_str(&body);
+            }
+        }
     }
     h.push_str("</body></html>\n");
     Ok(h)

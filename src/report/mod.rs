@@ -10,6 +10,7 @@
 mod build;
 pub mod figures;
 mod html;
+mod inputs;
 mod sections;
 pub mod time_criteria;
 

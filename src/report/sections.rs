@@ -3,10 +3,12 @@
 
 use super::figures::{ComfortFigure, FrfFigure, ModeShapesFigure, RoadInputFigure};
 use super::html::{esc, img, num};
+use super::inputs::pulse_road;
 use super::{time_criteria, ComfortRun, Report, ReportError, COMFORT_SKIP_S, COMFORT_TIMESTEP_S};
 use crate::compare::{linear_input_name, CompareFigure, ModelSummary};
-use crate::criteria::Criterion;
+use crate::criteria::{ride_classes, Criterion};
 use crate::linear::frf::{notches_hz, FrequencyResponse};
+use crate::linear::Mode;
 use crate::plot;
 use crate::road::random::{class_gd_n0_m3, class_letter};
 use crate::scene::{Obstacle, Scene};
@@ -89,6 +91,14 @@ fn road_list(h: &mut String, s: &Scene) {
         let _ = write!(h, "<li>{}</li>", esc(&describe(o)));
     }
     h.push_str("</ul>\n");
+    if let Some(p) = pulse_road(s) {
+        let _ = writeln!(
+            h,
+            "<p>The engine has no prescribed input: it drives over the pulse as {}. So {}.</p>",
+            p.spike(),
+            p.lags()
+        );
+    }
 }
 
 /// One obstacle in words.
@@ -178,14 +188,53 @@ fn modes(h: &mut String, r: &Report) -> Result<(), ReportError> {
 fn criteria(h: &mut String, r: &Report) -> Result<(), ReportError> {
     h.push_str("<h3>From the modes and the vehicle</h3>\n");
     criteria_table(h, &r.criteria);
-    h.push_str("<h3>From the time response (linear model, scene input)</h3>\n");
+    ride_class_table(h, &r.modes);
+    let input = linear_input_name(&r.scene);
+    let _ = writeln!(
+        h,
+        "<h3>From the time response of the linear model ({input})</h3>"
+    );
     criteria_table(h, &r.time_criteria);
+    let m = &r.comparison.metrics;
+    let limit = r.options.compare.max_pitch_rad.to_degrees();
+    let _ = writeln!(
+        h,
+        "<p>These are read on the linear model's response. The engine (Rapier) pitches at most {:.2}°, {} the {limit:.1}° small-angle limit: see <a href=\"#verdict\">the validity of the linear model</a>.</p>",
+        m.max_pitch_deg,
+        if m.max_pitch_deg > limit { "beyond" } else { "within" }
+    );
     h.push_str(&time_criteria::explanation_html(
         &r.scene,
         &r.comparison.linear,
         r.comparison.engine.rear_input_start_s,
     ));
     Ok(())
+}
+
+/// The paper's ride classes with the body modes in each: informative, beside the graded
+/// frequency checks.
+fn ride_class_table(h: &mut String, modes: &[Mode]) {
+    h.push_str("<p>The paper's ride classes (§3.1, after Merling) are not requirements: a car falls in one, and no car can meet them all. Each body mode is graded above on the span they share, and its class is shown here.</p>\n<table><tr><th>ride class</th><th>band, Hz</th><th>body modes in it</th></tr>\n");
+    for k in ride_classes(modes) {
+        let inside: Vec<String> = modes
+            .iter()
+            .filter(|m| k.modes.contains(&m.kind.name()))
+            .map(|m| format!("{} ({:.2} Hz)", m.kind.name(), m.frequency_hz))
+            .collect();
+        let _ = writeln!(
+            h,
+            "<tr><td>{}</td><td>{} – {}</td><td>{}</td></tr>",
+            esc(k.class),
+            num(k.min_hz),
+            num(k.max_hz),
+            if inside.is_empty() {
+                "—".to_string()
+            } else {
+                inside.join(", ")
+            }
+        );
+    }
+    h.push_str("</table>\n");
 }
 
 /// A table of criteria: value, allowed range, verdict and source.
@@ -199,9 +248,12 @@ fn criteria_table(out: &mut String, rows: &[Criterion]) {
             (None, None) => "—".into(),
         };
         let verdict = if c.pass { "pass" } else { "fail" };
+        let class = c.class.map_or(String::new(), |k| {
+            format!("<br>ride class: <b>{}</b>", esc(k))
+        });
         let _ = writeln!(
             out,
-            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"{verdict}\">{verdict}</td><td>{}</td></tr>",
+            "<tr><td>{}{class}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"{verdict}\">{verdict}</td><td>{}</td></tr>",
             esc(&c.name),
             num(c.value),
             allowed,
@@ -225,6 +277,14 @@ fn road_input(h: &mut String, r: &Report) -> Result<(), ReportError> {
         },
     )?;
     let _ = writeln!(h, "<figure>{}<figcaption>The input the linear model sees: pulses as prescribed, geometric obstacles as the wheel-centre envelope.</figcaption></figure>", img(&fig, "road input"));
+    if let Some(p) = pulse_road(&r.scene) {
+        let _ = writeln!(
+            h,
+            "<p>The engine meets this pulse as {}, not as a prescribed input: {}.</p>",
+            p.spike(),
+            p.lags()
+        );
+    }
     Ok(())
 }
 
@@ -240,9 +300,10 @@ fn response(h: &mut String, r: &Report) -> Result<(), ReportError> {
             linear_input: linear_input_name(&r.scene),
         },
     )?;
-    let _ = writeln!(h, "<figure>{}<figcaption>Heave and pitch: the Rapier engine model beside the linear model (fed the road envelope, and fed the engine's measured wheel paths).</figcaption></figure>", img(&fig, "engine beside linear"));
+    let input = linear_input_name(&r.scene);
+    let _ = writeln!(h, "<figure>{}<figcaption>Heave and pitch: the Rapier engine model beside the linear model (fed the {input}, and fed the engine's measured wheel paths); below them the engine's error against each, and per wheel when it is over an obstacle and when it is airborne.</figcaption></figure>", img(&fig, "engine beside linear"));
     let m = &c.metrics;
-    h.push_str("<table><tr><th></th><th>engine</th><th>linear (envelope)</th><th>linear (measured paths)</th></tr>\n");
+    let _ = writeln!(h, "<table><tr><th></th><th>engine</th><th>linear ({input})</th><th>linear (measured paths)</th></tr>");
     /// A row's cell for one model.
     type Cell = fn(&ModelSummary) -> String;
     let rows: [(&str, Cell); 3] = [
@@ -264,19 +325,31 @@ fn response(h: &mut String, r: &Report) -> Result<(), ReportError> {
     h.push_str("</table>\n");
     let _ = writeln!(
         h,
-        "<p>NRMSE of the linear model against the engine: heave {:.2} %, pitch {:.2} % (envelope input); {:.2} %, {:.2} % (measured wheel paths).</p>",
+        "<p>NRMSE of the linear model against the engine: heave {:.2} %, pitch {:.2} % ({input}); {:.2} %, {:.2} % (measured wheel paths).</p>",
         m.nrmse_heave * 100.0,
         m.nrmse_pitch * 100.0,
         m.nrmse_heave_measured * 100.0,
         m.nrmse_pitch_measured * 100.0
     );
+    if let Some(p) = pulse_road(&r.scene) {
+        let _ = writeln!(
+            h,
+            "<p class=\"note\">Why the first NRMSE is so large: the two models do not get the same input. The linear model is fed the pulse at its wheel centres; the engine drives over it as {}, which throws the car {:.2} m up (peak heave) and pitches it {:.1}° nose {}. Fed the wheel paths the engine measured, the same linear model follows the engine to {:.2} % / {:.2} %: the chassis equations hold; the prescribed pulse is not what a wheel rolling over that road feels.</p>",
+            p.spike(),
+            m.engine.peak_heave_m,
+            m.engine.peak_pitch_rad.abs().to_degrees(),
+            if m.engine.peak_pitch_rad < 0.0 { "down" } else { "up" },
+            m.nrmse_heave_measured * 100.0,
+            m.nrmse_pitch_measured * 100.0
+        );
+    }
     Ok(())
 }
 
 /// The frequency response at the scene speed with its wheelbase notches (none at rest).
 fn frequency_response(h: &mut String, r: &Report) -> Result<(), ReportError> {
     match &r.frf {
-        Some(f) => frf_figure(h, &r.scene, f)?,
+        Some(f) => frf_figure(h, r, f)?,
         None => h.push_str(
             "<p>Not computed: the scene speed is 0, so there is no wheelbase delay to apply.</p>\n",
         ),
@@ -285,7 +358,8 @@ fn frequency_response(h: &mut String, r: &Report) -> Result<(), ReportError> {
 }
 
 /// The gains' figure and the notch frequencies.
-fn frf_figure(h: &mut String, s: &Scene, f: &FrequencyResponse) -> Result<(), ReportError> {
+fn frf_figure(h: &mut String, r: &Report, f: &FrequencyResponse) -> Result<(), ReportError> {
+    let s = &r.scene;
     let freq = f.frequencies_hz();
     let hn = notches_hz(&freq, &f.heave_gain());
     let pn = notches_hz(&freq, &f.pitch_gain_rad_per_m());
@@ -295,14 +369,24 @@ fn frf_figure(h: &mut String, s: &Scene, f: &FrequencyResponse) -> Result<(), Re
             frf: f,
             heave_notches_hz: &hn,
             pitch_notches_hz: &pn,
+            modes: &r.modes,
             title: &format!(
-                "Frequency response at {} km/h (rear input {:.3} s behind the front)",
+                "Frequency response at {} km/h (rear input {:.3} s behind the front: wheelbase/V)",
                 num(s.run.speed_kmh),
                 f.delay_s
             ),
         },
     )?;
-    let _ = writeln!(h, "<figure>{}<figcaption>Gains per metre of road height. Red lines: notches, where the wheelbase delay cancels heave (f = (k + ½)·V/L) or pitch (f = k·V/L).</figcaption></figure>", img(&fig, "frequency response"));
+    let _ = writeln!(h, "<figure>{}<figcaption>Gains per metre of road height. Grey dashed lines: the natural frequencies of the modes. Red lines: notches, where the wheelbase delay cancels heave (f = (k + ½)·V/L) or pitch (f = k·V/L).</figcaption></figure>", img(&fig, "frequency response"));
+    if let Some(p) = pulse_road(s) {
+        if (p.prescribed_lag_s - f.delay_s).abs() > 5e-4 {
+            let _ = writeln!(
+                h,
+                "<p>The delay here is the road's, wheelbase/V = {:.3} s, as the engine meets its input; the scene's prescribed pulse lags {:.3} s instead (the road input section).</p>",
+                f.delay_s, p.prescribed_lag_s
+            );
+        }
+    }
     let list = |n: &[f64]| {
         n.iter()
             .map(|f| format!("{f:.2}"))
@@ -319,8 +403,8 @@ fn frf_figure(h: &mut String, s: &Scene, f: &FrequencyResponse) -> Result<(), Re
     Ok(())
 }
 
-/// Ride comfort on the ISO 8608 road (none at rest): the run, its measures, the model's
-/// caveat and the figure.
+/// Ride comfort on the ISO 8608 road (none at rest): the run, the figure, its measures and
+/// the model's caveat.
 fn ride_comfort(h: &mut String, r: &Report) -> Result<(), ReportError> {
     let Some(cr) = &r.comfort else {
         h.push_str("<p>Not computed: the scene speed is 0.</p>\n");
@@ -340,9 +424,10 @@ fn ride_comfort(h: &mut String, r: &Report) -> Result<(), ReportError> {
         COMFORT_TIMESTEP_S,
         COMFORT_SKIP_S
     );
+    // The figure before the measures, so a printed page holds it with the heading.
+    let _ = writeln!(h, "<figure>{}<figcaption>Top: the road under the front wheel. Middle: seat acceleration, unweighted and W<sub>k</sub>-weighted. Bottom: the W<sub>k</sub> weighting with the car's natural frequencies.</figcaption></figure>", img(&fig, "ride comfort"));
     comfort_table(h, cr);
     h.push_str("<p class=\"note\">Caveat: the paper's 2-DOF model has no unsprung mass and lumps tyre and spring into one stiffness, so the damper passes the road's velocity straight to the body and nothing filters it above the wheel-hop frequency a real car has (~10–15 Hz). The seat-acceleration gain therefore keeps rising with frequency (see the FRF above), and a<sub>w</sub> here is an upper estimate; the tyre's geometric filtering (the wheel-centre envelope) is the only high-frequency filter.</p>\n");
-    let _ = writeln!(h, "<figure>{}<figcaption>Top: the road under the front wheel. Middle: seat acceleration, unweighted and W<sub>k</sub>-weighted. Bottom: the W<sub>k</sub> weighting with the car's natural frequencies.</figcaption></figure>", img(&fig, "ride comfort"));
     Ok(())
 }
 
@@ -422,8 +507,16 @@ fn verdict(h: &mut String, r: &Report) -> Result<(), ReportError> {
         h.push_str(
             "<p class=\"verdict fail\">The linear model is not valid for this scene:</p>\n<ul>",
         );
+        let input = linear_input_name(&r.scene);
         for reason in m.reasons.iter().take(SHOWN) {
-            let _ = write!(h, "<li>{}</li>", esc(reason));
+            // The NRMSE reasons compare the two models; every other reason (lift-off, the
+            // largest pitch) is measured in the engine (`compare::metrics`).
+            let about = if reason.starts_with("NRMSE") {
+                format!("engine against the linear model ({input})")
+            } else {
+                "engine (Rapier)".to_string()
+            };
+            let _ = write!(h, "<li>{about}: {}</li>", esc(reason));
         }
         if m.reasons.len() > SHOWN {
             let _ = write!(h, "<li>… and {} more</li>", m.reasons.len() - SHOWN);

@@ -94,7 +94,7 @@ pub fn evaluate(scene: &Scene, r: &LinearResponse, rear_onset_s: f64) -> Vec<Cri
     let (lo, hi) = SAMANT_BAND_S;
     let start = excitation_s(scene, r);
     let mut out = vec![Criterion::new(
-        "peak pitch within the small-angle limit",
+        "linear model's peak pitch within the small-angle limit",
         peak_signed(&r.pitch_rad).abs().to_degrees(),
         None,
         Some(MAX_PITCH_DEG),
