@@ -158,7 +158,67 @@ pub(crate) fn tick(v: f64) -> String {
     }
 }
 
+/// The tick values of a log axis from `lo` to `hi` (both > 0): every decade, with 2 and 5
+/// between when the axis spans at most three decades.
+pub(crate) fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
+    let steps: &[f64] = if hi / lo <= 1000.0 {
+        &[1.0, 2.0, 5.0]
+    } else {
+        &[1.0]
+    };
+    let (d0, d1) = (lo.log10().floor() as i32, hi.log10().ceil() as i32);
+    (d0..=d1)
+        .flat_map(|d| steps.iter().map(move |m| m * 10f64.powi(d)))
+        .filter(|v| *v >= lo * (1.0 - 1e-9) && *v <= hi * (1.0 + 1e-9))
+        .collect()
+}
+
+/// About `n` tick values of a linear axis from `lo` to `hi`, at a step of 1, 2 or 5 times a
+/// power of ten.
+pub(crate) fn linear_ticks(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+    let raw = (hi - lo).abs() / n.max(1) as f64;
+    if !(raw.is_finite() && raw > 0.0) {
+        return vec![lo];
+    }
+    let e = raw.log10().floor() as i32;
+    let m = [1i64, 2, 5, 10]
+        .into_iter()
+        .find(|&m| m as f64 * 10f64.powi(e) >= raw)
+        .unwrap_or(10);
+    // k·m·10^e, divided rather than multiplied by a negative power: 6/10 is 0.6, 6·0.1 is not.
+    let at = |k: i64| {
+        let v = (k * m) as f64;
+        if e < 0 {
+            v / 10f64.powi(-e)
+        } else {
+            v * 10f64.powi(e)
+        }
+    };
+    let step = at(1);
+    let (a, b) = (lo.min(hi), lo.max(hi));
+    ((a / step).ceil() as i64..=(b / step).floor() as i64)
+        .map(at)
+        .collect()
+}
+
 /// Stringifies a plotters drawing error.
 pub(crate) fn de<E: std::fmt::Display>(e: E) -> String {
     e.to_string()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ticks() {
+        assert_eq!(tick(0.05), "0.05");
+        assert_eq!(tick(20.0), "20");
+        assert_eq!(tick(1000.0), "1000");
+        assert_eq!(tick(2.7e-17), "0");
+        assert_eq!(log_ticks(0.2, 30.0), [0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0]);
+        assert_eq!(log_ticks(0.1, 200.0), [0.1, 1.0, 10.0, 100.0]);
+        assert_eq!(linear_ticks(0.0, 1.0, 5), [0.0, 0.2, 0.4, 0.6, 0.8, 1.0]);
+        assert_eq!(linear_ticks(-3.0, 12.0, 4), [0.0, 5.0, 10.0]);
+    }
 }

@@ -3,7 +3,7 @@
 use crate::comfort;
 use crate::linear::frf::FrequencyResponse;
 use crate::linear::Mode;
-use crate::plot::{de, draw_legend, smooth_line, tick, Figure};
+use crate::plot::{de, draw_legend, log_ticks, smooth_line, tick, Figure};
 use crate::vehicle::Vehicle;
 use plotters::coord::combinators::{LogCoord, WithKeyPoints};
 use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
@@ -34,21 +34,6 @@ fn range(data: &[&[f64]]) -> (f64, f64) {
     }
     let pad = ((hi - lo) * 0.08).max(1e-9);
     (lo - pad, hi + pad)
-}
-
-/// The tick values of a log axis from `lo` to `hi`: every decade, with 2 and 5 between when
-/// the axis spans at most three decades.
-fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
-    let steps: &[f64] = if hi / lo <= 1000.0 {
-        &[1.0, 2.0, 5.0]
-    } else {
-        &[1.0]
-    };
-    let (d0, d1) = (lo.log10().floor() as i32, hi.log10().ceil() as i32);
-    (d0..=d1)
-        .flat_map(|d| steps.iter().map(move |m| m * 10f64.powi(d)))
-        .filter(|v| *v >= lo * (1.0 - 1e-9) && *v <= hi * (1.0 + 1e-9))
-        .collect()
 }
 
 /// A log axis from `lo` to `hi` labelled at [`log_ticks`].

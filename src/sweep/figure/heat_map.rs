@@ -1,15 +1,20 @@
 //! The heat map of two swept keys: a cell per point coloured by the metric, grey with a cross
-//! where it is NaN, the lift-off and `linear_valid` boundaries, a dot on valid cells, and a
-//! side panel with the colour bar and the legend.
+//! where it is NaN, red hatching where a wheel lifts off, the `linear_valid` boundary, a dot
+//! on valid cells, and a side panel with the colour bar and the legend.
+//!
+//! Every swept value gets a column (or row) of the same width, labelled with the value: a
+//! sweep over 2, 3, 4, 5, 6, 8 … 30 km/h gives its slow end, where the linear model holds, as
+//! much room as the rest.
 
-use super::scale::{edges, span, viridis, Scale};
+use super::scale::{display_factor, viridis, Scale};
 use super::{label_of, Chart, SweepFigure, BOUNDARY, LIFT_OFF, LIFT_OFF_GAP_M, NAN_GREY};
-use crate::plot::{de, tick};
+use crate::plot::{de, linear_ticks, log_ticks, tick};
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 /// The cells of the grid: the outer key along x, the inner along y, point `i·ny + j` in
-/// cell (i, j).
+/// cell (i, j), centred on (i, j) in the chart's coordinates.
 struct Cells<'a> {
     xs: &'a [f64],
     ys: &'a [f64],
@@ -17,14 +22,69 @@ struct Cells<'a> {
     ye: Vec<f64>,
 }
 
+/// The edges of `n` unit cells centred on 0, 1, … n − 1.
+fn index_edges(n: usize) -> Vec<f64> {
+    (0..=n).map(|i| i as f64 - 0.5).collect()
+}
+
+/// Whether `values` step evenly (to 1e-9 of their span).
+fn evenly_spaced(values: &[f64]) -> bool {
+    let span = (values[values.len() - 1] - values[0]).abs();
+    values
+        .windows(3)
+        .all(|w| ((w[2] - w[1]) - (w[1] - w[0])).abs() <= 1e-9 * span.max(1e-300))
+}
+
+/// The value of the cell centred on chart coordinate `v`, or nothing between centres.
+fn value_label(values: &[f64], v: f64) -> String {
+    let i = v.round();
+    if (v - i).abs() < 1e-6 && i >= 0.0 && (i as usize) < values.len() {
+        tick(values[i as usize])
+    } else {
+        String::new()
+    }
+}
+
+/// A swept key's axis description; "one column per value" when its steps are uneven.
+fn key_desc(key: &str, values: &[f64], cell: &str) -> String {
+    if evenly_spaced(values) {
+        label_of(key)
+    } else {
+        format!("{}, one {cell} per swept value", label_of(key))
+    }
+}
+
 impl<'a> Cells<'a> {
     fn new(xs: &'a [f64], ys: &'a [f64]) -> Cells<'a> {
         Cells {
             xs,
             ys,
-            xe: edges(xs),
-            ye: edges(ys),
+            xe: index_edges(xs.len()),
+            ye: index_edges(ys.len()),
         }
+    }
+
+    /// The centre of cell (i, j).
+    fn centre(&self, i: usize, j: usize) -> (f64, f64) {
+        (i as f64, j as f64)
+    }
+
+    /// Three parallel diagonals across cell (i, j), spaced so that they run on into the
+    /// neighbouring cells' hatching.
+    fn hatch(&self, i: usize, j: usize) -> Vec<Vec<(f64, f64)>> {
+        let (x0, y0) = (self.xe[i], self.ye[j]);
+        [-0.5, 0.0, 0.5]
+            .into_iter()
+            .map(|c: f64| {
+                // The line x − y = c in the unit cell, clipped to it.
+                let (a, b) = if c >= 0.0 {
+                    ((c, 0.0), (1.0, 1.0 - c))
+                } else {
+                    ((0.0, -c), (1.0 + c, 1.0))
+                };
+                vec![(x0 + a.0, y0 + a.1), (x0 + b.0, y0 + b.1)]
+            })
+            .collect()
     }
 
     /// The point index of cell (i, j).
@@ -75,11 +135,15 @@ impl SweepFigure<'_> {
         let (main, side) = root.split_horizontally(w.saturating_sub(260));
         let mut chart = self.heat_chart(&main, &cells, &scale)?;
         draw_cells(&mut chart, &cells, &values, &scale)?;
-        let lift = cells.boundary(|k| gap[k] > LIFT_OFF_GAP_M);
+        // Hatched wherever a wheel lifts off, so lift-off shows in every cell it happens in,
+        // under the validity boundary as much as beside it.
         chart
             .draw_series(
-                lift.into_iter()
-                    .map(|s| PathElement::new(s, LIFT_OFF.stroke_width(3))),
+                cells
+                    .all()
+                    .filter(|&(i, j)| gap[cells.at(i, j)] > LIFT_OFF_GAP_M)
+                    .flat_map(|(i, j)| cells.hatch(i, j))
+                    .map(|s| PathElement::new(s, LIFT_OFF.stroke_width(2))),
             )
             .map_err(de)?;
         let valid_edge = cells.boundary(|k| valid[k] == 1.0);
@@ -96,7 +160,7 @@ impl SweepFigure<'_> {
                 cells
                     .all()
                     .filter(|&(i, j)| valid[cells.at(i, j)] == 1.0)
-                    .map(|(i, j)| Circle::new((cells.xs[i], cells.ys[j]), 4, WHITE.filled())),
+                    .map(|(i, j)| Circle::new(cells.centre(i, j), 4, WHITE.filled())),
             )
             .map_err(de)?;
         self.side_panel(&side, &scale)
@@ -109,20 +173,25 @@ impl SweepFigure<'_> {
         cells: &Cells,
         scale: &Scale,
     ) -> Result<Chart<'a, DB>, String> {
+        let (nx, ny) = (cells.xs.len(), cells.ys.len());
         let mut chart = ChartBuilder::on(main)
             .margin(15)
             .caption(self.caption(scale), ("sans-serif", 18))
             .x_label_area_size(50)
             .y_label_area_size(80)
-            .build_cartesian_2d(span(&cells.xe), span(&cells.ye))
+            .build_cartesian_2d(-0.5..nx as f64 - 0.5, -0.5..ny as f64 - 0.5)
             .map_err(de)?;
+        let (w, h) = main.dim_in_pixel();
+        // A label for every value while they fit (about 45 px a label across, 22 up).
         chart
             .configure_mesh()
             .disable_mesh()
-            .x_desc(label_of(&self.axes[0].key))
-            .y_desc(label_of(&self.axes[1].key))
-            .x_label_formatter(&|v| tick(*v))
-            .y_label_formatter(&|v| tick(*v))
+            .x_labels(nx.min(w as usize / 45).max(2))
+            .y_labels(ny.min(h as usize / 22).max(2))
+            .x_desc(key_desc(&self.axes[0].key, cells.xs, "column"))
+            .y_desc(key_desc(&self.axes[1].key, cells.ys, "row"))
+            .x_label_formatter(&|v| value_label(cells.xs, *v))
+            .y_label_formatter(&|v| value_label(cells.ys, *v))
             .label_style(("sans-serif", 15))
             .axis_desc_style(("sans-serif", 17))
             .draw()
@@ -142,26 +211,20 @@ impl SweepFigure<'_> {
         draw_marks_legend(&legend)
     }
 
-    /// The colour bar of `scale`, ticked in the metric's values, with the metric's name.
+    /// The colour bar of `scale`, ticked in the metric's values (percent for the NRMSEs) at
+    /// round numbers, with the metric's name.
     fn colour_bar<DB: DrawingBackend>(
         &self,
         bar: &DrawingArea<DB, Shift>,
         scale: &Scale,
     ) -> Result<(), String> {
+        // The bar fills x 0–1 of 0–4; its labels stand to its right.
         let mut chart = ChartBuilder::on(bar)
             .margin_top(50)
             .margin_bottom(10)
-            .margin_right(150)
-            .y_label_area_size(70)
-            .build_cartesian_2d(0f64..1f64, scale.lo..scale.hi)
-            .map_err(de)?;
-        chart
-            .configure_mesh()
-            .disable_mesh()
-            .disable_x_axis()
-            .y_label_formatter(&|t| tick(scale.value(*t)))
-            .label_style(("sans-serif", 14))
-            .draw()
+            .margin_left(20)
+            .margin_right(10)
+            .build_cartesian_2d(0f64..4f64, scale.lo..scale.hi)
             .map_err(de)?;
         const BANDS: usize = 200;
         let dt = (scale.hi - scale.lo) / BANDS as f64;
@@ -174,14 +237,52 @@ impl SweepFigure<'_> {
                 )
             }))
             .map_err(de)?;
+        let factor = display_factor(self.metric);
+        let font =
+            TextStyle::from(("sans-serif", 14).into_font()).pos(Pos::new(HPos::Left, VPos::Center));
+        for v in bar_ticks(scale) {
+            let t = scale.t(v);
+            chart
+                .draw_series([PathElement::new(
+                    vec![(1.0, t), (1.25, t)],
+                    BLACK.stroke_width(1),
+                )])
+                .map_err(de)?;
+            let text = format!(
+                "{}{}",
+                tick(v * factor),
+                if factor == 100.0 { " %" } else { "" }
+            );
+            chart
+                .draw_series([Text::new(text, (1.4, t), font.clone())])
+                .map_err(de)?;
+        }
         bar.draw(&Text::new(
-            self.metric.to_string(),
+            label_of(self.metric),
             (10, 20),
             ("sans-serif", 16).into_font(),
         ))
         .map_err(de)?;
         Ok(())
     }
+}
+
+/// Round values to tick the colour bar at: 1, 2, 5 per decade on a log scale, a step of 1, 2
+/// or 5 times a power of ten on a linear one.
+fn bar_ticks(scale: &Scale) -> Vec<f64> {
+    let (lo, hi) = (scale.value(scale.lo), scale.value(scale.hi));
+    let ticks = if scale.log {
+        log_ticks(lo, hi)
+    } else {
+        linear_ticks(lo, hi, 6)
+    };
+    ticks
+        .into_iter()
+        .filter(|v| {
+            let t = scale.t(*v);
+            t >= scale.lo.min(scale.hi) - 1e-9 && t <= scale.hi.max(scale.lo) + 1e-9
+        })
+        .collect()
 }
 
 /// The cells, coloured by value, and a cross over each NaN cell.
@@ -224,7 +325,7 @@ fn draw_marks_legend<DB: DrawingBackend>(legend: &DrawingArea<DB, Shift>) -> Res
     let rows: [(&str, u8); 4] = [
         ("linear model valid: boundary", 0),
         ("white dot: linear model valid", 1),
-        ("a wheel lifts off > 1 mm", 2),
+        ("hatched: a wheel lifts off > 1 mm", 2),
         ("NaN / diverged", 3),
     ];
     for (k, (text, kind)) in rows.iter().enumerate() {
@@ -240,11 +341,14 @@ fn draw_marks_legend<DB: DrawingBackend>(legend: &DrawingArea<DB, Shift>) -> Res
                 .draw(&Circle::new((25, y), 4, WHITE.filled()))
                 .and_then(|_| legend.draw(&Circle::new((25, y), 5, BLACK.mix(0.6).stroke_width(1))))
                 .map_err(de)?,
-            2 => legend
-                .draw(&PathElement::new(
-                    vec![(10, y), (40, y)],
-                    LIFT_OFF.stroke_width(3),
-                ))
+            2 => [12, 22, 32]
+                .into_iter()
+                .try_for_each(|x| {
+                    legend.draw(&PathElement::new(
+                        vec![(x - 4, y + 8), (x + 4, y - 8)],
+                        LIFT_OFF.stroke_width(2),
+                    ))
+                })
                 .map_err(de)?,
             _ => legend
                 .draw(&Rectangle::new(

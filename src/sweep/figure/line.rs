@@ -1,7 +1,7 @@
 //! The line plot of one swept key: the metric against the key, each point marked valid (dot)
 //! or not (cross), NaN points as grey crosses along the bottom.
 
-use super::scale::{edges, span, Scale};
+use super::scale::{display_factor, edges, span, Scale};
 use super::{label_of, Chart, SweepFigure, LIFT_OFF, NAN_GREY};
 use crate::plot::{de, draw_legend, tick};
 use plotters::coord::Shift;
@@ -92,7 +92,7 @@ impl SweepFigure<'_> {
             .x_desc(label_of(&xa.key))
             .y_desc(label_of(self.metric))
             .x_label_formatter(&|v| tick(*v))
-            .y_label_formatter(&|t| tick(scale.value(*t)))
+            .y_label_formatter(&|t| tick(scale.value(*t) * display_factor(self.metric)))
             .label_style(("sans-serif", 15))
             .axis_desc_style(("sans-serif", 17))
             .light_line_style(WHITE.mix(0.0))

@@ -23,7 +23,7 @@ pub fn unit_of(name: &str) -> &'static str {
         ("_s", "s"),
     ];
     if leaf.starts_with("nrmse") {
-        return "fraction, 0.05 = 5 %";
+        return "%";
     }
     if leaf == "linear_valid" || leaf == "diverged" {
         return "1 yes, 0 no";
@@ -32,6 +32,16 @@ pub fn unit_of(name: &str) -> &'static str {
         .iter()
         .find(|(s, _)| leaf.ends_with(s))
         .map_or("dimensionless", |(_, u)| u)
+}
+
+/// What a metric's values are multiplied by for its labels: 100 for the NRMSEs, which are
+/// fractions in the CSV and percent in figures (as in the README), 1 for the rest.
+pub(super) fn display_factor(name: &str) -> f64 {
+    if name.rsplit('.').next().unwrap_or(name).starts_with("nrmse") {
+        100.0
+    } else {
+        1.0
+    }
 }
 
 /// `name (unit)`.
@@ -164,7 +174,6 @@ pub(super) fn span(e: &[f64]) -> std::ops::Range<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::plot::tick;
 
     #[test]
     fn units_from_names() {
@@ -174,7 +183,9 @@ mod tests {
         assert_eq!(unit_of("vehicle.front.damping_ratio"), "dimensionless");
         assert_eq!(unit_of("vehicle.pitch_inertia_kg_m2"), "kg·m²");
         assert_eq!(unit_of("lift_off_duration_s"), "s");
-        assert_eq!(unit_of("nrmse_pitch"), "fraction, 0.05 = 5 %");
+        assert_eq!(unit_of("nrmse_pitch"), "%");
+        assert_eq!(display_factor("nrmse_pitch"), 100.0);
+        assert_eq!(display_factor("max_lift_off_gap_m"), 1.0);
     }
 
     #[test]
@@ -185,7 +196,5 @@ mod tests {
         let s = Scale::of(&[1.0, 2.0]);
         assert!(!s.log && s.unit(1.5) == 0.5);
         assert_eq!(edges(&[1.0, 2.0, 4.0]), vec![0.5, 1.5, 3.0, 5.0]);
-        assert_eq!(tick(0.05), "0.05");
-        assert_eq!(tick(20.0), "20");
     }
 }
