@@ -533,12 +533,16 @@ impl ComfortFigure<'_> {
             .map_err(de)?
             .label("W_k weighting")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], GREEN.stroke_width(3)));
-        vertical_marks(
-            &mut chart,
-            self.mode_hz,
-            (0.01, 2.0),
-            "natural frequencies of the car",
-        )?;
+        let style = BLACK.mix(0.55).stroke_width(2);
+        for (i, &f) in self.mode_hz.iter().enumerate() {
+            let s = chart
+                .draw_series(DashedLineSeries::new([(f, 0.01), (f, 2.0)], 6, 4, style))
+                .map_err(de)?;
+            if i == 0 {
+                s.label("natural frequencies of the car")
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], style));
+            }
+        }
         draw_legend(&mut chart, SeriesLabelPosition::LowerLeft, 13)
     }
 }

@@ -425,7 +425,7 @@ fn ride_comfort(h: &mut String, r: &Report) -> Result<(), ReportError> {
         COMFORT_SKIP_S
     );
     // The figure before the measures, so a printed page holds it with the heading.
-    let _ = writeln!(h, "<figure>{}<figcaption>Top: the road under the front wheel. Middle: seat acceleration, unweighted and W<sub>k</sub>-weighted. Bottom: the W<sub>k</sub> weighting with the car's natural frequencies.</figcaption></figure>", img(&fig, "ride comfort"));
+    let _ = writeln!(h, "<figure>{}<figcaption>Top: the road under the front wheel. Middle: seat acceleration, unweighted and W<sub>k</sub>-weighted. Bottom: the W<sub>k</sub> weighting with the car's natural frequencies (grey dashed lines).</figcaption></figure>", img(&fig, "ride comfort"));
     comfort_table(h, cr);
     h.push_str("<p class=\"note\">Caveat: the paper's 2-DOF model has no unsprung mass and lumps tyre and spring into one stiffness, so the damper passes the road's velocity straight to the body and nothing filters it above the wheel-hop frequency a real car has (~10–15 Hz). The seat-acceleration gain therefore keeps rising with frequency (see the FRF above), and a<sub>w</sub> here is an upper estimate; the tyre's geometric filtering (the wheel-centre envelope) is the only high-frequency filter.</p>\n");
     Ok(())
