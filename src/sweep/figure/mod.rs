@@ -1,10 +1,10 @@
 //! The sweep figure: for two swept keys a heat map of one metric with the `linear_valid`
-//! boundary on it (the validity map) and the lift-off boundary; for one key a line plot.
+//! boundary on it (the validity map) and lift-off hatched; for one key a line plot.
 //!
 //! A metric whose finite values are all positive and span a factor of 100 or more is coloured
-//! (or plotted) on a log scale. NaN cells (a diverged engine, an unsettled response) are grey
-//! with a cross. The lift-off line is where the largest wheel-to-road gap passes
-//! [`LIFT_OFF_GAP_M`].
+//! (or plotted) on a log scale; the NRMSEs are labelled in percent. NaN cells (a diverged
+//! engine, an unsettled response) are grey with a cross. A cell is hatched where the largest
+//! wheel-to-road gap passes [`LIFT_OFF_GAP_M`].
 //!
 //! - `scale.rs`: the colour (or y) scale, tick labels, cell edges, units of names;
 //! - `heat_map.rs`: the heat map of two keys and its colour bar and legend;
