@@ -3,7 +3,7 @@
 
 use super::scale::{display_factor, edges, span, Scale};
 use super::{label_of, Chart, SweepFigure, LIFT_OFF, NAN_GREY};
-use crate::plot::{de, draw_legend, tick};
+use crate::plot::{de, draw_legend, smooth_line, tick};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -29,12 +29,8 @@ impl SweepFigure<'_> {
             .map(|((&x, &v), &ok)| (x, scale.t(v), ok == 1.0))
             .collect();
         let line = RGBColor(20, 60, 160);
-        chart
-            .draw_series(LineSeries::new(
-                finite.iter().map(|&(x, t, _)| (x, t)),
-                line.stroke_width(2),
-            ))
-            .map_err(de)?;
+        let points = finite.iter().map(|&(x, t, _)| (x, t));
+        smooth_line(&mut chart, points, line, 3, None)?;
         let ok = RGBColor(30, 150, 60);
         chart
             .draw_series(
