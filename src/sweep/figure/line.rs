@@ -1,9 +1,9 @@
 //! The line plot of one swept key: the metric against the key, each point marked valid (dot)
 //! or not (cross), NaN points as grey crosses along the bottom.
 
-use super::scale::{edges, span, tick, Scale};
+use super::scale::{display_factor, edges, span, Scale};
 use super::{label_of, Chart, SweepFigure, LIFT_OFF, NAN_GREY};
-use crate::plot::{de, draw_legend};
+use crate::plot::{de, draw_legend, smooth_line, tick};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -29,12 +29,8 @@ impl SweepFigure<'_> {
             .map(|((&x, &v), &ok)| (x, scale.t(v), ok == 1.0))
             .collect();
         let line = RGBColor(20, 60, 160);
-        chart
-            .draw_series(LineSeries::new(
-                finite.iter().map(|&(x, t, _)| (x, t)),
-                line.stroke_width(2),
-            ))
-            .map_err(de)?;
+        let points = finite.iter().map(|&(x, t, _)| (x, t));
+        smooth_line(&mut chart, points, line, 3, None)?;
         let ok = RGBColor(30, 150, 60);
         chart
             .draw_series(
@@ -92,7 +88,7 @@ impl SweepFigure<'_> {
             .x_desc(label_of(&xa.key))
             .y_desc(label_of(self.metric))
             .x_label_formatter(&|v| tick(*v))
-            .y_label_formatter(&|t| tick(scale.value(*t)))
+            .y_label_formatter(&|t| tick(scale.value(*t) * display_factor(self.metric)))
             .label_style(("sans-serif", 15))
             .axis_desc_style(("sans-serif", 17))
             .light_line_style(WHITE.mix(0.0))
