@@ -22,6 +22,9 @@ pub enum PlotError {
         /// The requested path.
         path: PathBuf,
     },
+    /// `-` (standard output) has no extension to choose the format by.
+    #[error("a figure cannot go to standard output (-): its format comes from the file name; name a .png or .svg file")]
+    Stdout,
     /// Drawing or encoding failed.
     #[error("cannot draw the figure: {message}")]
     Draw {
@@ -44,6 +47,9 @@ pub enum Format {
 
 /// The format of a plot path, from its extension.
 pub fn format_of(path: &Path) -> Result<Format, PlotError> {
+    if path.as_os_str() == "-" {
+        return Err(PlotError::Stdout);
+    }
     match path
         .extension()
         .and_then(|e| e.to_str())

@@ -443,7 +443,7 @@ fn a_record_file_dropped_without_commit_leaves_nothing() {
     let target = dir.path().join("run.mcap");
     let s = scene(SHORT_LOG);
     let mut rec = RecordFile::create(&target, &s, &options(100.0, SHORT_LOG)).unwrap();
-    let tmp = rec.temp_path().to_path_buf();
+    let tmp = rec.temp_path().unwrap().to_path_buf();
     assert_ne!(tmp, target);
     assert_eq!(
         tmp.parent(),

@@ -11,12 +11,13 @@ use halfcar::record::{LinearPoint, RecordFile, RecordOptions};
 use halfcar::scene::SceneDocument;
 use halfcar::Scene;
 use serde_json::json;
+use std::io::Write;
 use std::path::PathBuf;
 
 /// Arguments of `halfcar compare`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Scene file (TOML).
+    /// Scene file (TOML, or JSON if it ends in .json).
     pub scene: PathBuf,
     /// Print the metrics and verdict as JSON.
     #[arg(long)]
@@ -24,14 +25,14 @@ pub struct Args {
     /// Draw heave and pitch, engine beside linear, to this PNG or SVG file.
     #[arg(long, value_name = "FILE.png|FILE.svg")]
     pub plot: Option<PathBuf>,
-    /// Write the aligned time series as CSV.
+    /// Write the aligned time series as CSV; `-` for standard output.
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
     /// The verdict's thresholds.
     #[command(flatten)]
     pub verdict: VerdictArgs,
     /// Record the engine run, with the linear prediction beside it, to an MCAP file for
-    /// Foxglove (written atomically).
+    /// Foxglove (written atomically); `-` streams it to standard output.
     #[arg(long, value_name = "FILE.mcap")]
     pub record: Option<PathBuf>,
     /// Recording rate, Hz (capped at the physics rate).
@@ -74,6 +75,14 @@ impl VerdictArgs {
 
 pub fn run(args: Args) -> Result<()> {
     let options = args.verdict.options()?;
+    let taken = super::stdout_taken(
+        args.json,
+        &[
+            ("--csv", args.csv.as_ref()),
+            ("--record", args.record.as_ref()),
+            ("--plot", args.plot.as_ref()),
+        ],
+    )?;
     let hz = args.record_hz;
     if !(hz.is_finite() && hz > 0.0) {
         return Err(UsageError(format!("--record-hz {hz}: allowed > 0 (Hz)")).into());
@@ -118,7 +127,7 @@ pub fn run(args: Args) -> Result<()> {
     if args.json {
         super::print_json(&to_json(&c));
     } else {
-        print_summary(scene, &c);
+        print_summary(&mut *super::console(taken), scene, &c)?;
     }
     Ok(())
 }
@@ -148,53 +157,59 @@ pub fn to_json(c: &Comparison) -> serde_json::Value {
     })
 }
 
-fn print_summary(scene: &Scene, c: &Comparison) {
+fn print_summary(out: &mut dyn Write, scene: &Scene, c: &Comparison) -> std::io::Result<()> {
     let m = &c.metrics;
-    println!("{}\n", scene.name());
-    println!(
+    writeln!(out, "{}\n", scene.name())?;
+    writeln!(
+        out,
         "{:<30} {:>14} {:>14} {:>14}",
         "", "engine", "linear (env.)", "linear (meas.)"
-    );
-    let row = |name: &str, f: &dyn Fn(&halfcar::compare::ModelSummary) -> String| {
-        println!(
+    )?;
+    let mut row = |name: &str, f: &dyn Fn(&halfcar::compare::ModelSummary) -> String| {
+        writeln!(
+            out,
             "{:<30} {:>14} {:>14} {:>14}",
             name,
             f(&m.engine),
             f(&m.linear),
             f(&m.linear_measured)
-        );
+        )
     };
-    row("peak heave (m)", &|s| format!("{:.4}", s.peak_heave_m));
-    row("  at (s)", &|s| format!("{:.3}", s.peak_heave_time_s));
+    row("peak heave (m)", &|s| format!("{:.4}", s.peak_heave_m))?;
+    row("  at (s)", &|s| format!("{:.3}", s.peak_heave_time_s))?;
     row("peak pitch (deg)", &|s| {
         format!("{:.2}", s.peak_pitch_rad.to_degrees())
-    });
-    row("  at (s)", &|s| format!("{:.3}", s.peak_pitch_time_s));
+    })?;
+    row("  at (s)", &|s| format!("{:.3}", s.peak_pitch_time_s))?;
     row("settle time (s)", &|s| {
         s.settle_time_s
             .map_or("unsettled".into(), |v| format!("{v:.3}"))
-    });
-    println!(
+    })?;
+    writeln!(
+        out,
         "\nNRMSE vs envelope prediction: heave {:.2} %, pitch {:.2} %",
         m.nrmse_heave * 100.0,
         m.nrmse_pitch * 100.0
-    );
-    println!(
+    )?;
+    writeln!(
+        out,
         "NRMSE vs measured-path prediction: heave {:.2} %, pitch {:.2} %",
         m.nrmse_heave_measured * 100.0,
         m.nrmse_pitch_measured * 100.0
-    );
-    println!(
+    )?;
+    writeln!(
+        out,
         "largest pitch {:.2}° (sin θ ≈ θ errs {:.2} %)",
         m.max_pitch_deg,
         m.small_angle_error * 100.0
-    );
+    )?;
     if m.linear_valid {
-        println!("\nlinear model valid: yes");
+        writeln!(out, "\nlinear model valid: yes")?;
     } else {
-        println!("\nlinear model valid: no");
+        writeln!(out, "\nlinear model valid: no")?;
         for r in &m.reasons {
-            println!("  - {r}");
+            writeln!(out, "  - {r}")?;
         }
     }
+    Ok(())
 }

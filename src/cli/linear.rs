@@ -8,15 +8,17 @@ use halfcar::linear::response::{road_inputs, simulate};
 use halfcar::series::{peak_signed, settle_time_s};
 use halfcar::Scene;
 use serde_json::json;
+use std::io::Write;
 use std::path::PathBuf;
 use std::time::Instant;
 
 /// Arguments of `halfcar linear`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Scene file (TOML).
+    /// Scene file (TOML, or JSON if it ends in .json).
     pub scene: PathBuf,
-    /// Write the time series to this CSV file (columns named with units: t_s, heave_m, …).
+    /// Write the time series to this CSV file (columns named with units: t_s, heave_m, …);
+    /// `-` for standard output.
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
     /// Print a JSON summary: peak_heave_m and peak_pitch_rad (signed values of largest
@@ -29,9 +31,10 @@ pub struct Args {
 /// Arguments of `halfcar frf`.
 #[derive(Debug, clap::Args)]
 pub struct FrfArgs {
-    /// Scene file (TOML).
+    /// Scene file (TOML, or JSON if it ends in .json).
     pub scene: PathBuf,
-    /// Write the frequency response to this CSV file (magnitudes and phases, units in names).
+    /// Write the frequency response to this CSV file (magnitudes and phases, units in names);
+    /// `-` for standard output.
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
     /// Print a JSON summary instead of a table.
@@ -53,6 +56,7 @@ fn round_us(d: std::time::Duration) -> f64 {
 }
 
 pub fn run(args: Args) -> Result<()> {
+    let taken = super::stdout_taken(args.json, &[("--csv", args.csv.as_ref())])?;
     let scene = Scene::load(&args.scene)?;
     let t_inputs = Instant::now();
     let inputs = road_inputs(&scene).context("road inputs")?;
@@ -92,31 +96,39 @@ pub fn run(args: Args) -> Result<()> {
         }));
         return Ok(());
     }
-    println!("{}\n", scene.name());
-    println!(
+    let mut out = super::console(taken);
+    writeln!(out, "{}\n", scene.name())?;
+    writeln!(
+        out,
         "steps                {steps} at {} s",
         scene.run().timestep_s
-    );
-    println!("peak heave           {:+.6} m", r.peak_heave_m());
-    println!("peak pitch           {:+.6} rad", r.peak_pitch_rad());
-    println!(
+    )?;
+    writeln!(out, "peak heave           {:+.6} m", r.peak_heave_m())?;
+    writeln!(out, "peak pitch           {:+.6} rad", r.peak_pitch_rad())?;
+    writeln!(
+        out,
         "peak seat accel.     {:+.3} m/s²",
         peak_signed(&r.seat_acceleration_m_s2)
-    );
+    )?;
     match settle {
-        Some(s) => {
-            println!("settle time (2 %)    {s:.4} s after the rear input begins at {onset:.4} s")
-        }
-        None => println!("settle time (2 %)    not settled within the run"),
+        Some(s) => writeln!(
+            out,
+            "settle time (2 %)    {s:.4} s after the rear input begins at {onset:.4} s"
+        )?,
+        None => writeln!(out, "settle time (2 %)    not settled within the run")?,
     }
-    println!("solve                {solve_us} µs (road inputs {inputs_us} µs)");
-    if let Some(path) = &args.csv {
-        println!("wrote {}", path.display());
+    writeln!(
+        out,
+        "solve                {solve_us} µs (road inputs {inputs_us} µs)"
+    )?;
+    if let Some(path) = args.csv.as_ref().filter(|_| !taken) {
+        writeln!(out, "wrote {}", path.display())?;
     }
     Ok(())
 }
 
 pub fn run_frf(args: FrfArgs) -> Result<()> {
+    let taken = super::stdout_taken(args.json, &[("--csv", args.csv.as_ref())])?;
     let scene = Scene::load(&args.scene)?;
     let t_solve = Instant::now();
     let resp = frf::frf_scene(&scene, args.min_hz, args.max_hz, args.points)
@@ -165,27 +177,29 @@ pub fn run_frf(args: FrfArgs) -> Result<()> {
         }));
         return Ok(());
     }
-    println!("{}\n", scene.name());
-    println!(
+    let mut out = super::console(taken);
+    writeln!(out, "{}\n", scene.name())?;
+    writeln!(
+        out,
         "{} points, {}–{} Hz, wheelbase delay {:.4} s",
         f.len(),
         args.min_hz,
         args.max_hz,
         resp.delay_s
-    );
-    println!("peak heave gain      {gh:.4} m/m at {fh:.3} Hz");
-    println!("peak pitch gain      {gp:.4} rad/m at {fp:.3} Hz");
-    println!("peak seat accel gain {gs:.2} (m/s²)/m at {fs:.3} Hz");
+    )?;
+    writeln!(out, "peak heave gain      {gh:.4} m/m at {fh:.3} Hz")?;
+    writeln!(out, "peak pitch gain      {gp:.4} rad/m at {fp:.3} Hz")?;
+    writeln!(out, "peak seat accel gain {gs:.2} (m/s²)/m at {fs:.3} Hz")?;
     let list = |v: &[f64]| {
         v.iter()
             .map(|x| format!("{x:.3}"))
             .collect::<Vec<_>>()
             .join(", ")
     };
-    println!("heave notches (Hz)   {}", list(&heave_notches));
-    println!("pitch notches (Hz)   {}", list(&pitch_notches));
-    if let Some(path) = &args.csv {
-        println!("wrote {}", path.display());
+    writeln!(out, "heave notches (Hz)   {}", list(&heave_notches))?;
+    writeln!(out, "pitch notches (Hz)   {}", list(&pitch_notches))?;
+    if let Some(path) = args.csv.as_ref().filter(|_| !taken) {
+        writeln!(out, "wrote {}", path.display())?;
     }
     Ok(())
 }

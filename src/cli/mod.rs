@@ -1,14 +1,18 @@
 //! Subcommands, one file each. Exit codes: 0 success, 1 failure writing output or other
-//! runtime error, 2 bad input (scene file or arguments), 3 the engine diverged.
+//! runtime error, 2 bad input (scene file or arguments), 3 the engine diverged; 130 and 143
+//! interrupted by SIGINT and SIGTERM ([`signals`]).
 
 mod compare;
 mod linear;
 mod modes;
 mod report;
 mod run;
+mod signals;
 mod sweep;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, Parser, Subcommand};
+use std::io::Write;
+use std::path::PathBuf;
 
 /// Ride dynamics of a half car: analytic 2-DOF model and Rapier engine model side by side.
 #[derive(Debug, Parser)]
@@ -34,6 +38,12 @@ enum Command {
     Sweep(sweep::Args),
     /// Write the design report (one self-contained HTML file) for a scene.
     Report(report::Args),
+    /// Print a shell completion script: `halfcar completions bash > ~/.local/share/bash-completion/completions/halfcar`.
+    Completions {
+        /// The shell.
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
+    },
 }
 
 /// Bad command-line input discovered after parsing (exit code 2).
@@ -43,6 +53,7 @@ pub struct UsageError(pub String);
 
 /// Parses the command line, runs the subcommand, prints any error, and returns the exit code.
 pub fn run() -> i32 {
+    signals::install();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {
@@ -58,6 +69,7 @@ pub fn run() -> i32 {
         Command::Compare(a) => compare::run(a),
         Command::Sweep(a) => sweep::run(a),
         Command::Report(a) => report::run(a),
+        Command::Completions { shell } => completions(shell),
     };
     match result {
         Ok(()) => 0,
@@ -90,6 +102,42 @@ fn diverged(e: &anyhow::Error) -> bool {
             e.downcast_ref(),
             Some(ReportError::Compare(CompareError::Engine(_)))
         )
+}
+
+fn completions(shell: clap_complete::Shell) -> anyhow::Result<()> {
+    let mut out = std::io::stdout().lock();
+    clap_complete::generate(shell, &mut Cli::command(), "halfcar", &mut out);
+    Ok(out.flush()?)
+}
+
+/// Whether one of a command's outputs is standard output (`-`), checked against the others:
+/// at most one output may take it, and not beside `--json`. `outputs` pairs each flag with
+/// its value.
+pub fn stdout_taken(json: bool, outputs: &[(&str, Option<&PathBuf>)]) -> Result<bool, UsageError> {
+    let dashes: Vec<&str> = outputs
+        .iter()
+        .filter(|(_, p)| p.is_some_and(|p| p.as_os_str() == "-"))
+        .map(|(flag, _)| *flag)
+        .collect();
+    match dashes.as_slice() {
+        [] => Ok(false),
+        [flag] if json => Err(UsageError(format!(
+            "{flag} - and --json both write to standard output; give {flag} a file"
+        ))),
+        [_] => Ok(true),
+        [a, b, ..] => Err(UsageError(format!(
+            "{a} - and {b} - both write to standard output; give one of them a file"
+        ))),
+    }
+}
+
+/// Where a command's text goes: stdout, or stderr when an output (`--csv -`) has stdout.
+pub fn console(stdout_taken: bool) -> Box<dyn Write> {
+    if stdout_taken {
+        Box::new(std::io::stderr())
+    } else {
+        Box::new(std::io::stdout().lock())
+    }
 }
 
 /// Prints a JSON value on stdout, pretty.

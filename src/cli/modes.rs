@@ -10,7 +10,7 @@ use std::path::PathBuf;
 /// Arguments of `halfcar modes`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Scene file (TOML).
+    /// Scene file (TOML, or JSON if it ends in .json).
     pub scene: PathBuf,
     /// Print JSON instead of a table.
     #[arg(long)]

@@ -11,9 +11,10 @@ use std::path::PathBuf;
 /// Arguments of `halfcar report`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Scene file (TOML).
+    /// Scene file (TOML, or JSON if it ends in .json).
     pub scene: PathBuf,
-    /// Directory to write report.html into (created if missing).
+    /// Directory to write report.html into (created if missing); `-` prints the HTML on
+    /// standard output instead.
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
     /// ISO 8608 class of the ride-comfort road, A (smoothest) to H.
@@ -53,8 +54,11 @@ pub fn run(args: Args) -> Result<()> {
         road_seed: args.road_seed,
         comfort_duration_s: d,
     };
-    let path = report::write(&scene, &options, &args.out)
-        .with_context(|| format!("report for {}", args.scene.display()))?;
+    let context = || format!("report for {}", args.scene.display());
+    if args.out.as_os_str() == "-" {
+        return report::write_file(&scene, &options, &args.out).with_context(context);
+    }
+    let path = report::write(&scene, &options, &args.out).with_context(context)?;
     println!("{}", path.display());
     Ok(())
 }

@@ -5,20 +5,23 @@ use super::print_json;
 use halfcar::engine::{self, EngineRun};
 use halfcar::scene::SceneDocument;
 use serde_json::{json, Value};
+use std::io::Write;
 use std::path::PathBuf;
 
 /// Arguments of `halfcar run`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Scene file (TOML).
+    /// Scene file (TOML, or JSON if it ends in .json).
     pub scene: PathBuf,
-    /// Write every sample as CSV (units in the column names), atomically.
+    /// Write every sample as CSV (units in the column names), atomically; `-` for standard
+    /// output.
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
     /// Print the summary as JSON on stdout instead of text.
     #[arg(long)]
     pub json: bool,
-    /// Record the run to an MCAP file for Foxglove, atomically (see `halfcar::record`).
+    /// Record the run to an MCAP file for Foxglove, atomically (see `halfcar::record`); `-`
+    /// streams it to standard output.
     #[arg(long, value_name = "FILE.mcap")]
     pub record: Option<PathBuf>,
     /// Recording rate, Hz (capped at the physics rate).
@@ -65,6 +68,13 @@ pub fn summary(run: &EngineRun) -> Value {
 }
 
 pub fn run(args: Args) -> anyhow::Result<()> {
+    let taken = super::stdout_taken(
+        args.json,
+        &[
+            ("--csv", args.csv.as_ref()),
+            ("--record", args.record.as_ref()),
+        ],
+    )?;
     let doc = SceneDocument::load(&args.scene)?;
     let scene = doc.scene();
     let run = match &args.record {
@@ -94,31 +104,35 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if args.json {
         print_json(&summary(&run));
     } else {
-        println!(
+        let mut out = super::console(taken);
+        writeln!(
+            out,
             "{}: {} steps, {:.2} µs/step",
             scene.name(),
             run.steps,
             run.step_cost_us
-        );
-        println!(
+        )?;
+        writeln!(
+            out,
             "peak heave {:.4} m, peak pitch {:.4} rad, settle {}",
             run.peak_heave_m(),
             run.peak_pitch_rad(),
             run.settle_time_s()
                 .map_or("not settled".to_string(), |t| format!("{t:.3} s"))
-        );
+        )?;
         for l in &run.lift_off {
-            println!(
+            writeln!(
+                out,
                 "lift-off {:5} {:.3}..{:.3} s, max gap {:.4} m",
                 l.wheel.name(),
                 l.start_s,
                 l.end_s,
                 l.max_gap_m
-            );
+            )?;
         }
-        println!("min speed {:.2} km/h", run.min_speed_kmh());
+        writeln!(out, "min speed {:.2} km/h", run.min_speed_kmh())?;
         if let Some(c) = run.climbed {
-            println!("{}", if c { "climbed" } else { "did not climb" });
+            writeln!(out, "{}", if c { "climbed" } else { "did not climb" })?;
         }
     }
     Ok(())

@@ -31,13 +31,13 @@ Example (the validity map):
   halfcar sweep scenes/validity-map.toml --set run.speed_kmh=2,3,4,5,6,8,10,12,15,20,25,30 \\
       --set obstacle.0.diameter_m=0.025:0.40:0.025 --csv map.csv --plot map.png")]
 pub struct Args {
-    /// Scene file (TOML): the base of every point.
+    /// Scene file (TOML, or JSON if it ends in .json): the base of every point.
     pub scene: PathBuf,
     /// A swept key and its values: KEY=START:STOP:STEP (STOP included when a step lands on
     /// it; a negative step for a falling range) or KEY=a,b,c. Repeat for a grid.
     #[arg(long = "set", value_name = "KEY=VALUES", required = true)]
     pub set: Vec<String>,
-    /// Write the results as CSV to this file (default: stdout).
+    /// Write the results as CSV to this file (default, or `-`: standard output).
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
     /// Draw the metric (a heat map with the linear_valid boundary for two keys, a line for
@@ -162,7 +162,7 @@ pub fn run(args: Args) -> Result<()> {
     let (results, elapsed_s) = execute(&p)?;
     let points = results.rows.len();
     let table = results.to_table(!args.no_timing);
-    match &args.csv {
+    match args.csv.as_ref().filter(|p| p.as_os_str() != "-") {
         Some(path) => table.save_csv(path)?,
         None => {
             let mut out = std::io::stdout().lock();

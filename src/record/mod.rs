@@ -222,6 +222,17 @@ impl<W: Write + Seek> Recorder<W> {
     /// Starts a recording of `scene` into `w`: writes the header, schemas, channels, the
     /// metadata record and the static scene (road and car) at log time 0.
     pub fn new(w: W, scene: &Scene, options: &RecordOptions) -> Result<Recorder<W>, RecordError> {
+        Self::with_seeking(w, scene, options, true)
+    }
+
+    /// As [`Recorder::new`]; with `seek` false the writer never seeks back (it buffers each
+    /// chunk), for a `w` that only reports its position. The file's bytes are the same.
+    pub fn with_seeking(
+        w: W,
+        scene: &Scene,
+        options: &RecordOptions,
+        seek: bool,
+    ) -> Result<Recorder<W>, RecordError> {
         if !(options.rate_hz.is_finite() && options.rate_hz > 0.0) {
             return Err(RecordError::Rate(options.rate_hz));
         }
@@ -230,7 +241,8 @@ impl<W: Write + Seek> Recorder<W> {
         let opts = WriteOptions::new()
             .compression(Some(mcap::Compression::Lz4))
             .chunk_size(Some(CHUNK_SIZE_BYTES))
-            .profile("");
+            .profile("")
+            .disable_seeking(!seek);
         let mut writer = opts.create(w)?;
         // Metadata first, outside any chunk: a metadata record closes the open chunk, and a
         // chunk holding only schemas and channels would have no message index.
@@ -469,11 +481,13 @@ fn metadata(scene: &Scene, options: &RecordOptions, rate_hz: f64) -> BTreeMap<St
 
 /// A recording to a file, written atomically ([`AtomicFile`]): into a temporary file beside
 /// the target, renamed over it by [`RecordFile::commit`]. Dropped without a commit, it
-/// removes the temporary file and leaves the target untouched.
+/// removes the temporary file and leaves the target untouched. A target that cannot seek
+/// (`-` for standard output, a FIFO) is streamed: the MCAP writer then keeps each chunk in
+/// memory until it is complete, and the bytes are the same as in a file.
 pub struct RecordFile {
     recorder: Recorder<AtomicFile>,
     target: PathBuf,
-    tmp: PathBuf,
+    tmp: Option<PathBuf>,
 }
 
 impl RecordFile {
@@ -484,10 +498,11 @@ impl RecordFile {
         options: &RecordOptions,
     ) -> Result<RecordFile, RecordError> {
         let file = AtomicFile::create(target)?;
-        let tmp = file.temp_path().to_path_buf();
+        let tmp = file.temp_path().map(Path::to_path_buf);
+        let seek = file.is_seekable();
         // On error the file drops and removes itself.
         Ok(RecordFile {
-            recorder: Recorder::new(file, scene, options)?,
+            recorder: Recorder::with_seeking(file, scene, options, seek)?,
             target: target.to_path_buf(),
             tmp,
         })
@@ -498,9 +513,9 @@ impl RecordFile {
         &self.target
     }
 
-    /// The temporary path being written.
-    pub fn temp_path(&self) -> &Path {
-        &self.tmp
+    /// The temporary path being written (none for a stream).
+    pub fn temp_path(&self) -> Option<&Path> {
+        self.tmp.as_deref()
     }
 
     /// Offers a sample ([`Recorder::observe`]).

@@ -5,7 +5,8 @@
 //!
 //! [`build`] computes everything into a [`Report`], [`to_html`] renders it (the page in
 //! `html.rs`, one function per entry of [`SECTIONS`] in `sections.rs`, the style sheet in
-//! `report.css`), and [`write()`] does both and writes the file.
+//! `report.css`), and [`write()`] does both and writes the file ([`write_file`] to any path,
+//! or `-` for standard output).
 
 mod build;
 pub mod figures;
@@ -105,13 +106,19 @@ pub fn write(scene: &Scene, options: &ReportOptions, dir: &Path) -> Result<PathB
         path: dir.to_path_buf(),
         error,
     })?;
+    let path = dir.join("report.html");
+    write_file(scene, options, &path)?;
+    Ok(path)
+}
+
+/// Builds the report of `scene` and writes the HTML to `path` atomically (`-` for standard
+/// output).
+pub fn write_file(scene: &Scene, options: &ReportOptions, path: &Path) -> Result<(), ReportError> {
     let report = build(scene, options)?;
     let html = to_html(&report)?;
-    let path = dir.join("report.html");
-    write_atomic(&path, |w| {
+    write_atomic(path, |w| {
         use std::io::Write as _;
         w.write_all(html.as_bytes())
             .map_err(|e| ReportError::Write(w.error(e)))
-    })?;
-    Ok(path)
+    })
 }
