@@ -51,6 +51,7 @@ pub mod comfort;
 pub mod compare;
 pub mod criteria;
 pub mod engine;
+mod input;
 pub mod linear;
 pub mod output;
 pub mod plot;

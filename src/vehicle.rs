@@ -5,7 +5,7 @@
 pub const GRAVITY_M_S2: f64 = 9.81;
 
 /// The half car: one sprung body on a front and a rear suspension.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Vehicle {
     /// Sprung mass M, kg (> 0).
     pub mass_kg: f64,
@@ -46,7 +46,7 @@ impl AxleId {
 
 /// One axle: its suspension spring and damper, its wheel, and for a 4-DOF car its tyre and
 /// unsprung mass.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Axle {
     /// Distance from the CG along the body, m (> 0), measured positive both ways.
     pub cg_distance_m: f64,
@@ -72,7 +72,7 @@ pub struct Axle {
 
 /// The tyre and unsprung mass of a 4-DOF axle: the unsprung mass rides on a radial
 /// spring-damper to the road, which can only push.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Tyre {
     /// Unsprung mass of the axle (wheel, hub, upright, brake), kg (> 0).
     pub unsprung_mass_kg: f64,

@@ -88,10 +88,97 @@ fn toml_syntax_has_line_and_column() {
 }
 
 #[test]
-fn wrong_type() {
+fn wrong_type_names_the_key() {
     rejects(
         &edit("mass_kg = 103.5", "mass_kg = \"heavy\""),
-        &["line 8", "invalid type"],
+        &[
+            "vehicle.mass_kg: expected a number, found the string \"heavy\"",
+            "line 8, column 11",
+        ],
+    );
+}
+
+#[test]
+fn arrays_tables_dates_and_booleans_where_a_number_belongs() {
+    for (value, found) in [
+        ("[1, 2]", "found an array"),
+        ("{ a = 1 }", "found a table"),
+        ("1979-05-27", "found the date 1979-05-27"),
+        ("true", "found true"),
+    ] {
+        rejects(
+            &edit("mass_kg = 103.5", &format!("mass_kg = {value}")),
+            &["vehicle.mass_kg: expected a number", found, "line 8"],
+        );
+    }
+    rejects(
+        &edit(
+            "stiffness_n_per_m = 9859.46",
+            "stiffness_n_per_m = \"stiff\"",
+        ),
+        &["vehicle.front.stiffness_n_per_m: expected a number, found the string \"stiff\""],
+    );
+    rejects(
+        &edit("[[obstacle]]", "[obstacle]"),
+        &["obstacle: expected an array of tables", "found a table"],
+    );
+    rejects(
+        &edit("name = ", "name = 5 #"),
+        &["name: expected a string, found the integer 5"],
+    );
+}
+
+#[test]
+fn the_tyre_keys_are_named_too() {
+    for (key, value) in [
+        ("tyre_stiffness_n_per_m", "\"soft\""),
+        ("unsprung_mass_kg", "[12]"),
+        ("spring_stiffness_n_per_m", "true"),
+        ("motion_ratio", "{ x = 1 }"),
+        ("tyre_damping_ns_per_m", "\"x\""),
+        ("tyre_max_deflection_m", "\"x\""),
+    ] {
+        let text = edit(
+            "[vehicle.rear]\n",
+            &format!("[vehicle.rear]\n{key} = {value}\n"),
+        );
+        rejects(&text, &[&format!("vehicle.rear.{key}: expected a number")]);
+    }
+}
+
+#[test]
+fn integers_out_of_range_or_not_whole() {
+    rejects(
+        &edit(
+            "diameter_m = 0.4",
+            "diameter_m = 0.4\nseed = 99999999999999999999",
+        ),
+        &[
+            "obstacle.0.seed: expected an integer",
+            "found the integer 99999999999999999999",
+        ],
+    );
+    rejects(
+        &edit("[run]", "[engine]\nsolver_iterations = 2.5\n\n[run]"),
+        &[
+            "engine.solver_iterations: expected an integer",
+            "found the number 2.5",
+        ],
+    );
+    rejects(
+        &edit(
+            "[run]",
+            "[engine]\nsolver_iterations = 99999999999\n\n[run]",
+        ),
+        &["`engine.solver_iterations` = 99999999999", "1 to 64"],
+    );
+}
+
+#[test]
+fn a_duplicate_key_is_named() {
+    rejects(
+        &edit("mass_kg = 103.5", "mass_kg = 103.5\nmass_kg = 1"),
+        &["line 9", "duplicate key `mass_kg`"],
     );
 }
 
@@ -111,11 +198,11 @@ fn unknown_key_suggests_the_nearest() {
 fn missing_key() {
     rejects(
         &edit("pitch_inertia_kg_m2 = 64.35\n", ""),
-        &["missing field `pitch_inertia_kg_m2`"],
+        &["`vehicle.pitch_inertia_kg_m2` is missing"],
     );
     rejects(
         &GOOD.replacen("name = ", "# name = ", 1),
-        &["missing field `name`"],
+        &["`name` is missing"],
     );
 }
 

@@ -234,7 +234,7 @@ fn temp_sink(dest: PathBuf) -> std::io::Result<Sink> {
     if registry.abandoned() {
         return Err(interrupted());
     }
-    let file = builder.tempfile_in(dir)?;
+    let file = builder.tempfile_in(dir).map_err(without_temp_name)?;
     let id = registry.add(file.path());
     drop(registry);
     if let Some(p) = existing {
@@ -245,6 +245,16 @@ fn temp_sink(dest: PathBuf) -> std::io::Result<Sink> {
         dest,
         id,
     })
+}
+
+/// tempfile's error with its ` at path ".x.Ab12Cd.tmp"` cut: the target names the error,
+/// and a random name means nothing to the reader.
+fn without_temp_name(e: std::io::Error) -> std::io::Error {
+    let text = e.to_string();
+    match text.rfind(" at path \"") {
+        Some(i) => std::io::Error::new(e.kind(), &text[..i]),
+        None => e,
+    }
 }
 
 /// Syncs the directory holding `path`, so that the rename itself survives a crash.

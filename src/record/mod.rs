@@ -435,7 +435,11 @@ fn metadata(scene: &Scene, options: &RecordOptions, rate_hz: f64) -> BTreeMap<St
     put("command", options.command.clone());
     put("scene_name", scene.name.clone());
     put("scene_toml", options.scene_text.clone().unwrap_or_default());
-    put("scene_validated", format!("{scene:#?}"));
+    // Serializing plain numbers, strings and lists cannot fail.
+    put(
+        "scene_validated",
+        serde_json::to_string_pretty(scene).unwrap_or_default(),
+    );
     put("record_hz", rate_hz.to_string());
     put("timestep_s", scene.run.timestep_s.to_string());
     put("duration_s", scene.run.duration_s.to_string());

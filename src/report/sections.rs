@@ -95,14 +95,15 @@ fn road_list(h: &mut String, s: &Scene) {
 fn describe(o: &Obstacle) -> String {
     if let Obstacle::Profile {
         at_m,
-        file,
+        name,
         dx_m,
         heights,
+        ..
     } = o
     {
+        // The name as written, relative to the scene: a report is shared, a home path not.
         return format!(
-            "measured profile {} from {at_m} m, {:.2} m long ({} samples every {:.4} m)",
-            file.display(),
+            "measured profile {name} from {at_m} m, {:.2} m long ({} samples every {:.4} m)",
             dx_m * heights.len().saturating_sub(1) as f64,
             heights.len(),
             dx_m

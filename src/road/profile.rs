@@ -6,7 +6,11 @@
 //! - one `x_m,height_m` pair per line, in metres, x strictly increasing;
 //! - an optional header line `x_m,height_m` first; blank lines and lines starting with `#`
 //!   are skipped;
-//! - at least two rows.
+//! - at least two rows;
+//! - CSV as spreadsheets write it (read with the `csv` crate): a UTF-8 byte-order mark, quoted
+//!   fields (`"x_m","height_m"`), CRLF line ends;
+//! - a regular file of at most [`MAX_PROFILE_BYTES`]: a FIFO or a device is refused before
+//!   it is opened.
 //!
 //! Between rows the profile is linear. It is resampled at the smaller of the smallest row
 //! spacing and [`super::random::MAX_DX_M`] (at most [`super::random::MAX_SAMPLES`] samples),
@@ -37,69 +41,72 @@ pub struct MeasuredProfile {
     pub height_m: Vec<f64>,
 }
 
+/// The most a profile file may hold, bytes (256 MiB: some 10 million rows).
+pub const MAX_PROFILE_BYTES: u64 = 256 << 20;
+
 /// Reads and checks a profile file.
 pub fn load(path: &Path) -> Result<MeasuredProfile, ProfileError> {
+    use crate::input::{read_limited, ReadError};
     let err = |message: String| ProfileError {
         file: path.to_path_buf(),
         line: None,
         message,
     };
-    if path.is_dir() {
-        return Err(err("is a directory; expected a CSV of x_m,height_m".into()));
-    }
-    let bytes = std::fs::read(path).map_err(|e| err(format!("cannot read the profile: {e}")))?;
+    let bytes = read_limited(path, MAX_PROFILE_BYTES, false).map_err(|e| {
+        err(match e {
+            ReadError::Io(e) => format!("cannot read the profile: {e}"),
+            ReadError::Directory => "is a directory; expected a CSV of x_m,height_m".into(),
+            ReadError::NotAFile(kind) => {
+                format!("is a {kind}, not a regular file; expected a CSV of x_m,height_m")
+            }
+            ReadError::TooLarge => format!(
+                "is larger than the limit of {MAX_PROFILE_BYTES} bytes ({} MiB) for a profile",
+                MAX_PROFILE_BYTES >> 20
+            ),
+        })
+    })?;
     let text = String::from_utf8(bytes)
         .map_err(|_| err("not a text file (not UTF-8); expected a CSV of x_m,height_m".into()))?;
     parse(&text, path)
 }
 
-/// Parses profile text; `file` names it in errors.
+/// Parses profile text; `file` names it in errors. Quoted text is at most a short, escaped
+/// excerpt, whatever the file holds.
 pub fn parse(text: &str, file: &Path) -> Result<MeasuredProfile, ProfileError> {
     let at = |line: usize, message: String| ProfileError {
         file: file.to_path_buf(),
         line: Some(line),
         message,
     };
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .trim(csv::Trim::All)
+        .comment(Some(b'#'))
+        .from_reader(text.as_bytes());
     let mut x_m = Vec::new();
     let mut height_m = Vec::new();
     let mut first = true;
-    for (i, raw) in text.lines().enumerate() {
-        let line = i + 1;
-        let l = raw.trim();
-        if l.is_empty() || l.starts_with('#') {
+    for record in reader.records() {
+        let record = record.map_err(|e| {
+            let line = e.position().map_or(1, |p| line_of(text, p.byte()));
+            at(line, format!("not CSV: {e}"))
+        })?;
+        // The line from the byte offset, only on an error: csv's own line count misses CRLF.
+        let byte = record.position().map_or(0, |p| p.byte());
+        let line = || line_of(text, byte);
+        let fields: Vec<&str> = record.iter().collect();
+        if fields.iter().all(|f| f.is_empty()) {
             continue;
         }
-        let fields: Vec<&str> = l.split(',').map(str::trim).collect();
-        if first && fields == ["x_m", "height_m"] {
-            first = false;
+        if std::mem::take(&mut first) && fields == ["x_m", "height_m"] {
             continue;
         }
-        first = false;
-        if fields.len() != 2 {
-            return Err(at(
-                line,
-                format!(
-                    "expected two fields `x_m,height_m`, found {} in {l:?}",
-                    fields.len()
-                ),
-            ));
-        }
-        let number = |name: &str, s: &str| -> Result<f64, ProfileError> {
-            let v: f64 = s
-                .parse()
-                .map_err(|_| at(line, format!("{name} {s:?} is not a number")))?;
-            if v.is_finite() {
-                Ok(v)
-            } else {
-                Err(at(line, format!("{name} {s:?} is not a finite number")))
-            }
-        };
-        let x = number("x_m", fields[0])?;
-        let h = number("height_m", fields[1])?;
+        let (x, h) = row(&fields, |m| at(line(), m))?;
         if let Some(&prev) = x_m.last() {
             if x <= prev {
                 return Err(at(
-                    line,
+                    line(),
                     format!("x_m {x} does not increase (previous row has {prev}); rows must be in increasing x_m"),
                 ));
             }
@@ -118,6 +125,43 @@ pub fn parse(text: &str, file: &Path) -> Result<MeasuredProfile, ProfileError> {
         });
     }
     Ok(MeasuredProfile { x_m, height_m })
+}
+
+/// The 1-based line of the record that starts at byte `offset` in `text` (after a CR, csv
+/// starts the next record on the LF of a CRLF, so line ends are skipped first).
+fn line_of(text: &str, offset: u64) -> usize {
+    let bytes = text.as_bytes();
+    let mut end = (offset as usize).min(bytes.len());
+    while end < bytes.len() && matches!(bytes[end], b'\r' | b'\n') {
+        end += 1;
+    }
+    bytes[..end].iter().filter(|&&b| b == b'\n').count() + 1
+}
+
+/// One row's two numbers; `err` makes the error of its line.
+fn row(fields: &[&str], err: impl Fn(String) -> ProfileError) -> Result<(f64, f64), ProfileError> {
+    use crate::input::excerpt;
+    if fields.len() != 2 {
+        return Err(err(format!(
+            "expected two fields `x_m,height_m`, found {} in {}",
+            fields.len(),
+            excerpt(&fields.join(","), 40)
+        )));
+    }
+    let number = |name: &str, s: &str| -> Result<f64, ProfileError> {
+        let v: f64 = s
+            .parse()
+            .map_err(|_| err(format!("{name} {} is not a number", excerpt(s, 40))))?;
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(err(format!(
+                "{name} {} is not a finite number",
+                excerpt(s, 40)
+            )))
+        }
+    };
+    Ok((number("x_m", fields[0])?, number("height_m", fields[1])?))
 }
 
 impl MeasuredProfile {

@@ -1,9 +1,14 @@
 //! A scene file read once: its text, its parsed document and the profile files it refers to.
 //! The scene as written is validated when the document is loaded; copies with other values
 //! set ([`SceneDocument::edited`]) are validated again from memory, reading no file.
+//!
+//! The file is TOML, or JSON (the same keys, objects for tables, an array of objects for
+//! `obstacle`) when its name ends in `.json` or its text starts with `{`. It may be a pipe
+//! (`<(…)`), since it is read once; it must not be a device, nor larger than
+//! [`MAX_SCENE_BYTES`].
 
 use super::edit::{set_number, EditError};
-use super::spec::SceneSpec;
+use super::parse::{parse, spec_of_table, Format};
 use super::validate::validate;
 use super::{LoadError, Scene, SceneError};
 use crate::road::profile::{self, MeasuredProfile};
@@ -16,6 +21,8 @@ use std::sync::Arc;
 pub struct SceneDocument {
     path: PathBuf,
     text: String,
+    /// Whether the text is JSON (else TOML).
+    json: bool,
     table: toml::Table,
     /// Profile files as written in the scene, to their resolved path and contents.
     profiles: BTreeMap<String, (PathBuf, Arc<MeasuredProfile>)>,
@@ -38,23 +45,32 @@ impl SceneDocument {
     pub fn load(path: impl AsRef<Path>) -> Result<SceneDocument, LoadError> {
         let path = path.as_ref();
         let text = read_text(path).map_err(|error| LoadError::new(path, error))?;
-        Self::from_toml_str(text, path)
+        let format = Format::of(path, &text);
+        Self::parsed(text, path, format)
     }
 
-    /// Parses and validates scene text as the file `path` (which names it in errors and
+    /// Parses and validates TOML scene text as the file `path` (which names it in errors and
     /// locates its profile files).
     pub fn from_toml_str(text: String, path: &Path) -> Result<SceneDocument, LoadError> {
+        Self::parsed(text, path, Format::Toml)
+    }
+
+    /// Parses and validates JSON scene text (the TOML format's keys and tables as objects)
+    /// as the file `path`.
+    pub fn from_json_str(text: String, path: &Path) -> Result<SceneDocument, LoadError> {
+        Self::parsed(text, path, Format::Json)
+    }
+
+    fn parsed(text: String, path: &Path, format: Format) -> Result<SceneDocument, LoadError> {
         let wrap = |error| LoadError::new(path, error);
-        let only_comments = text
-            .lines()
-            .all(|l| l.trim().is_empty() || l.trim_start().starts_with('#'));
+        let only_comments = text.lines().all(|l| {
+            let l = l.trim();
+            l.is_empty() || (format == Format::Toml && l.starts_with('#'))
+        });
         if only_comments {
             return Err(wrap(SceneError::Empty));
         }
-        let spec: SceneSpec =
-            toml::from_str(&text).map_err(|e| wrap(SceneError::from_toml(&e, &text)))?;
-        let table: toml::Table =
-            toml::from_str(&text).map_err(|e| wrap(SceneError::from_toml(&e, &text)))?;
+        let (spec, table) = parse(&text, format).map_err(wrap)?;
         let base = path.parent().unwrap_or(Path::new("")).to_path_buf();
         let mut profiles = BTreeMap::new();
         let scene = validate(&spec, &mut |name| {
@@ -67,6 +83,7 @@ impl SceneDocument {
         Ok(SceneDocument {
             path: path.to_path_buf(),
             text,
+            json: format == Format::Json,
             table,
             profiles,
             scene,
@@ -93,6 +110,16 @@ impl SceneDocument {
         &self.text
     }
 
+    /// The scene as TOML: the text as read for a TOML file, the document written as TOML
+    /// for a JSON one (the same keys and values).
+    pub fn toml_text(&self) -> String {
+        if self.json {
+            toml::to_string(&self.table).unwrap_or_else(|_| self.text.clone())
+        } else {
+            self.text.clone()
+        }
+    }
+
     /// Whether `key` names a number that can be set (an existing or optional number of the
     /// format; a key the format lacks is found only when the edited copy is validated).
     pub fn check_key(&self, key: &str) -> Result<(), EditError> {
@@ -106,9 +133,7 @@ impl SceneDocument {
         for &(key, value) in values {
             set_number(&mut table, key, value)?;
         }
-        let spec: SceneSpec = toml::Value::Table(table)
-            .try_into()
-            .map_err(|e: toml::de::Error| SceneError::from_toml(&e, ""))?;
+        let spec = spec_of_table(table)?;
         Ok(validate(
             &spec,
             &mut |name| match self.profiles.get(name) {
@@ -122,13 +147,23 @@ impl SceneDocument {
     }
 }
 
+/// The most a scene file may hold, bytes (16 MiB: the largest ready scene is under 2 kB).
+pub const MAX_SCENE_BYTES: u64 = 16 << 20;
+
 fn read_text(path: &Path) -> Result<String, SceneError> {
-    if path.is_dir() {
-        return Err(SceneError::IsDirectory);
+    use crate::input::{first_non_text, read_limited, ReadError};
+    let bytes = read_limited(path, MAX_SCENE_BYTES, true).map_err(|e| match e {
+        ReadError::Io(e) => SceneError::Io(e.to_string()),
+        ReadError::Directory => SceneError::IsDirectory,
+        ReadError::NotAFile(kind) => SceneError::NotAFile { kind },
+        ReadError::TooLarge => SceneError::TooLarge {
+            limit: MAX_SCENE_BYTES,
+        },
+    })?;
+    if let Some(offset) = first_non_text(&bytes) {
+        let before = String::from_utf8_lossy(&bytes[..offset]);
+        let (line, column) = super::parse::line_column(&before, before.len());
+        return Err(SceneError::NotText { line, column });
     }
-    let bytes = std::fs::read(path).map_err(|e| SceneError::Io(e.to_string()))?;
-    if bytes.contains(&0) {
-        return Err(SceneError::NotText);
-    }
-    String::from_utf8(bytes).map_err(|_| SceneError::NotText)
+    String::from_utf8(bytes).map_err(|_| SceneError::NotText { line: 1, column: 1 })
 }

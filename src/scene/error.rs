@@ -39,23 +39,64 @@ pub enum SceneError {
     #[error("cannot read the scene file: {0}")]
     Io(String),
     /// The path is a directory.
-    #[error("is a directory; expected a TOML scene file")]
+    #[error("is a directory; expected a TOML or JSON scene file")]
     IsDirectory,
+    /// The path is a device or a socket: only files and pipes are read.
+    #[error("is a {kind}, not a file; expected a TOML or JSON scene file (a file or a pipe)")]
+    NotAFile {
+        /// What it is (`character device`, `socket`, …).
+        kind: &'static str,
+    },
+    /// The file is larger than [`super::MAX_SCENE_BYTES`].
+    #[error("is larger than the limit of {limit} bytes ({} MB) for a scene file", limit / 1_000_000)]
+    TooLarge {
+        /// The limit, bytes.
+        limit: u64,
+    },
     /// The file holds nothing.
     #[error("the scene file is empty; it needs at least `name`, [vehicle] and [run]")]
     Empty,
     /// The file is not UTF-8 text.
-    #[error("not a text file (binary or not UTF-8); expected a TOML scene file")]
-    NotText,
-    /// TOML syntax, a wrong type, a missing or an unknown key.
+    #[error("line {line}, column {column}: not a text file (binary or not UTF-8); expected a TOML or JSON scene file")]
+    NotText {
+        /// 1-based line of the first byte that is not text.
+        line: usize,
+        /// 1-based column (in characters) of that byte.
+        column: usize,
+    },
+    /// TOML or JSON syntax, or another fault of the text the parser found.
     #[error("line {line}, column {column}: {message}")]
     Parse {
         /// 1-based line of the offending text.
         line: usize,
         /// 1-based column.
         column: usize,
-        /// The parser's message, with a suggestion for an unknown key.
+        /// The parser's message (prefixed with the dotted key when it is about a value).
         message: String,
+    },
+    /// A value of the wrong type, or an integer beyond its range.
+    #[error("{key}: expected {expected}, found {found}{}", at_line(*.line, *.column))]
+    WrongType {
+        /// Dotted key, such as `vehicle.mass_kg` or `obstacle.0.count`.
+        key: String,
+        /// What the key takes, in words (`a number`, `a table`).
+        expected: String,
+        /// What the scene has there, in words (`the string "heavy"`, `an array`).
+        found: String,
+        /// 1-based line; 0 when the scene did not come from text.
+        line: usize,
+        /// 1-based column; 0 when the scene did not come from text.
+        column: usize,
+    },
+    /// A key that has no default is absent.
+    #[error("`{key}` is missing{}", at_line(*.line, *.column))]
+    MissingKey {
+        /// Dotted key, such as `vehicle.pitch_inertia_kg_m2`.
+        key: String,
+        /// 1-based line of the table that lacks it; 0 when not known.
+        line: usize,
+        /// 1-based column; 0 when not known.
+        column: usize,
     },
     /// A key the format does not have at that place.
     #[error("line {line}, column {column}: unknown field `{key}`, expected {expected}{}", suggestion.as_ref().map(|s| format!(" (did you mean `{s}`?)")).unwrap_or_default())]
@@ -175,46 +216,20 @@ pub enum SceneError {
     },
 }
 
-impl SceneError {
-    /// Converts a TOML/serde error, locating it in `text` and suggesting the nearest valid
-    /// key for an unknown one.
-    pub(crate) fn from_toml(error: &toml::de::Error, text: &str) -> SceneError {
-        let (line, column) = match error.span() {
-            Some(span) => line_column(text, span.start),
-            None => (1, 1),
-        };
-        let message = error.message().trim().to_string();
-        if let Some((key, expected)) = unknown_key(&message) {
-            let candidates: Vec<&str> = expected.split('`').skip(1).step_by(2).collect();
-            let suggestion = crate::suggest::nearest(key, candidates).map(str::to_string);
-            return SceneError::UnknownKey {
-                line,
-                column,
-                key: key.to_string(),
-                expected: expected.to_string(),
-                suggestion,
-            };
-        }
-        SceneError::Parse {
-            line,
-            column,
-            message,
-        }
+/// ` (line L, column C)`, or nothing for line 0.
+fn at_line(line: usize, column: usize) -> String {
+    if line == 0 {
+        String::new()
+    } else {
+        format!(" (line {line}, column {column})")
     }
 }
 
 /// The key and the expected keys of serde's "unknown field `x`, expected one of `a`, `b`"
 /// (or "expected `a`").
-fn unknown_key(message: &str) -> Option<(&str, &str)> {
+pub(crate) fn unknown_key(message: &str) -> Option<(&str, &str)> {
     let rest = message.strip_prefix("unknown field `")?;
     rest.split_once("`, expected ")
-}
-
-fn line_column(text: &str, offset: usize) -> (usize, usize) {
-    let before = &text[..offset.min(text.len())];
-    let line = before.matches('\n').count() + 1;
-    let column = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
-    (line, column)
 }
 
 #[cfg(test)]
@@ -229,11 +244,5 @@ mod tests {
             Some(("mas_kg", "one of `mass_kg`, `pitch_inertia_kg_m2`"))
         );
         assert_eq!(unknown_key("missing field `x`"), None);
-    }
-
-    #[test]
-    fn locates_offsets() {
-        assert_eq!(line_column("ab\ncd", 4), (2, 2));
-        assert_eq!(line_column("ab", 0), (1, 1));
     }
 }

@@ -1,7 +1,8 @@
 //! Scenes: the scene format and its validated, typed form.
 //!
 //! Loading has two stages, as in ripgrep's argument handling:
-//! 1. [`SceneSpec`] mirrors the file key for key (serde, unknown keys denied);
+//! 1. [`SceneSpec`] mirrors the file key for key (serde, unknown keys denied), from TOML or
+//!    JSON; a wrong type or a missing key is named by its dotted key;
 //! 2. validation checks every value and builds a [`Scene`], whose fields are known to be in
 //!    range: a `Scene` exists only through validation, so nothing downstream checks it again.
 //!
@@ -24,12 +25,13 @@ mod document;
 mod edit;
 mod error;
 mod obstacle;
+mod parse;
 mod road;
 mod settings;
 pub mod spec;
 mod validate;
 
-pub use document::{EditedError, SceneDocument};
+pub use document::{EditedError, SceneDocument, MAX_SCENE_BYTES};
 pub use edit::EditError;
 pub(crate) use edit::EXCLUSIVE_KEYS;
 pub use error::{LoadError, SceneError};
@@ -45,7 +47,8 @@ use std::sync::Arc;
 
 /// A validated scene: a vehicle, a run, an initial state and the road. Read it through its
 /// getters; make one with [`Scene::load`], [`SceneDocument`] or [`SceneSpec::build`].
-#[derive(Debug, Clone, PartialEq)]
+/// Serialized (as JSON in a recording's metadata) with the validated values and defaults.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Scene {
     pub(crate) name: String,
     pub(crate) vehicle: Vehicle,
@@ -61,10 +64,15 @@ impl Scene {
         Ok(SceneDocument::load(path)?.into_scene())
     }
 
-    /// Parses and validates scene text as the file `path` (which names it in errors and
-    /// locates its profile files).
+    /// Parses and validates TOML scene text as the file `path` (which names it in errors
+    /// and locates its profile files).
     pub fn from_toml_str(text: &str, path: &Path) -> Result<Scene, LoadError> {
         Ok(SceneDocument::from_toml_str(text.to_string(), path)?.into_scene())
+    }
+
+    /// Parses and validates JSON scene text (the same keys as TOML) as the file `path`.
+    pub fn from_json_str(text: &str, path: &Path) -> Result<Scene, LoadError> {
+        Ok(SceneDocument::from_json_str(text.to_string(), path)?.into_scene())
     }
 
     /// Human-readable name (`name`).

@@ -23,7 +23,9 @@ pub(crate) const OBSTACLE_KEYS: &[(&str, &[&str])] = &[
 
 /// An obstacle on the road. `at_m` is the distance from the front tyre's contact point at
 /// t = 0 to where the obstacle begins.
-#[derive(Debug, Clone, PartialEq)]
+/// Serialized as the scene format writes it: `{"kind": "log", "at_m": …}`.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[serde(tag = "kind", rename_all = "lowercase")]
 pub enum Obstacle {
     /// A cylinder of `diameter_m` lying across the track, resting on the ground.
     Log {
@@ -107,8 +109,12 @@ pub enum Obstacle {
     Profile {
         /// Where the obstacle begins along the track, m.
         at_m: f64,
-        /// The CSV, resolved against the scene file's directory.
+        /// The CSV, resolved against the scene file's directory (not serialized: `name` says
+        /// it without the machine's directories).
+        #[serde(skip)]
         file: PathBuf,
+        /// The CSV as the scene names it (relative to the scene file): what reports show.
+        name: String,
         /// Sample spacing, m.
         dx_m: f64,
         /// Heights, m, one per sample.

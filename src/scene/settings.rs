@@ -2,7 +2,7 @@
 //! the engine model's settings.
 
 /// `[run]`.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Run {
     /// Forward speed, km/h (>= 0).
     pub speed_kmh: f64,
@@ -25,7 +25,7 @@ impl Run {
 }
 
 /// `[initial]`: displacement and velocity from static equilibrium at t = 0.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
 pub struct InitialState {
     /// Heave, m, positive up. Default 0.
     pub heave_m: f64,
@@ -45,7 +45,8 @@ impl InitialState {
 }
 
 /// How the engine keeps the car moving.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Drive {
     /// A kinematic carriage moves at the scene speed and holds the chassis' x (the paper's
     /// constant-speed assumption). Default.
@@ -56,7 +57,8 @@ pub enum Drive {
 }
 
 /// The wheel collider of the engine model.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
 pub enum WheelShape {
     /// A ball of the wheel radius: the same profile in the x–y plane, simpler contacts.
     Ball,
@@ -66,7 +68,7 @@ pub enum WheelShape {
 
 /// `[engine]`: settings of the Rapier model. Each default is chosen by measurement
 /// (`docs/models.md`).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct EngineSettings {
     /// Driving mode. Default [`Drive::Rig`].
     pub drive: Drive,

@@ -131,8 +131,9 @@ impl Sweep {
                         .unwrap_or_default()
                 ),
             },
-            // A wrong type, found before any value is checked.
+            // A wrong type, found before any value is checked; the message names the key.
             EditedError::Scene(SceneError::Parse { message, .. }) => point_err(message),
+            EditedError::Scene(e @ SceneError::WrongType { .. }) => point_err(e.to_string()),
             EditedError::Scene(other) => {
                 point_err(format!("{}: {other}", self.base.path().display()))
             }

@@ -255,6 +255,7 @@ fn profile(e: &Entry, profiles: &mut ProfileSource) -> Result<Obstacle, SceneErr
     Ok(Obstacle::Profile {
         at_m,
         file,
+        name: name.to_string(),
         dx_m,
         heights: heights.into(),
     })
