@@ -412,6 +412,38 @@ fn metadata_explains_the_recording() {
     );
     assert_eq!(m["drive"], "rig");
     assert_eq!(m["scene_name"], "short log run");
+    // The validated scene, with every default filled in, as JSON (not a Rust Debug dump).
+    let v: Value = serde_json::from_str(&m["scene_validated"]).unwrap();
+    assert_eq!(v["name"], "short log run");
+    assert_eq!(v["vehicle"]["mass_kg"], 103.5);
+    assert_eq!(v["vehicle"]["front"]["wheel_radius_m"], 0.29);
+    assert_eq!(v["run"]["timestep_s"], 0.001);
+    assert_eq!(v["engine"]["drive"], "rig");
+    assert_eq!(v["engine"]["solver_iterations"], e.solver_iterations);
+    assert_eq!(v["obstacles"][0]["kind"], "log");
+    assert_eq!(v["obstacles"][0]["diameter_m"], 0.4);
+}
+
+#[test]
+fn a_recording_into_a_missing_directory_says_the_os_error_once() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("s.toml");
+    std::fs::write(&scene, SHORT_LOG).unwrap();
+    let target = dir.path().join("missing/x.mcap");
+    let out = halfcar(&[
+        "run",
+        scene.to_str().unwrap(),
+        "--record",
+        target.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    let e = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(e.matches("No such file or directory").count(), 1, "{e}");
+    assert!(
+        e.contains(&format!("cannot write the recording {}", target.display())),
+        "{e}"
+    );
+    assert!(!e.contains(".x.mcap."), "no temporary name: {e}");
 }
 
 #[test]
@@ -606,6 +638,27 @@ fn the_layout_shows_the_recorded_topics_and_fields() {
     }
     assert!(plotted.contains(&"heave_m".to_string()));
     assert!(plotted.contains(&"pitch_rad".to_string()));
+    // Keys where Foxglove reads them: the frames' look under `scene.transforms` (the
+    // top-level `transforms` is per frame id), a plot's title as `foxglovePanelTitle`.
+    let scene_tf = &three_d[0]["scene"]["transforms"];
+    assert_eq!(scene_tf["showLabel"], false);
+    assert!(
+        scene_tf["axisScale"].as_f64().unwrap() < 1.0,
+        "axes shorter than the car"
+    );
+    for frame in three_d[0]["transforms"].as_object().unwrap().keys() {
+        assert!(
+            [FRAME_WORLD, FRAME_CHASSIS, "front_wheel", "rear_wheel"].contains(&frame.as_str()),
+            "{frame} is not a frame"
+        );
+    }
+    for (id, panel) in panels.iter().filter(|(k, _)| k.starts_with("Plot!")) {
+        assert!(panel["foxglovePanelTitle"].is_string(), "{id}");
+        assert!(
+            panel.get("title").is_none(),
+            "{id}: Foxglove ignores `title`"
+        );
+    }
     // The layout's panels are all placed.
     let placed = layout["layout"].to_string();
     for id in panels.keys() {

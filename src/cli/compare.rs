@@ -97,7 +97,7 @@ pub fn run(args: Args) -> Result<()> {
         Some(path) => {
             let record_options = RecordOptions {
                 rate_hz: args.record_hz,
-                scene_text: Some(doc.text().to_string()),
+                scene_text: Some(doc.toml_text()),
                 command: "compare".into(),
             };
             let linear = respond(scene).context("linear time response")?;

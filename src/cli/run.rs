@@ -81,7 +81,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         Some(path) => {
             let options = halfcar::record::RecordOptions {
                 rate_hz: args.record_hz,
-                scene_text: Some(doc.text().to_string()),
+                scene_text: Some(doc.toml_text()),
                 command: "run".into(),
             };
             let mut rec = halfcar::record::RecordFile::create(path, scene, &options)?;

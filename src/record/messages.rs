@@ -2,8 +2,9 @@
 //!
 //! Foxglove recognises its well-known schemas by name (`foxglove.FrameTransform`,
 //! `foxglove.SceneUpdate`) whatever the encoding; with the `json` message encoding, times are
-//! `{sec, nsec}` objects. The schemas written here describe the fields this recorder writes,
-//! with Foxglove's field names and meanings; `halfcar.Signals` is this crate's own.
+//! `{sec, nsec}` objects. Those two schemas are Foxglove's own files, embedded unchanged
+//! ([`FRAME_TRANSFORM_SCHEMA`], [`SCENE_UPDATE_SCHEMA`]); every message fills each field they
+//! require. `halfcar.Signals` is this crate's own ([`signals_schema`]).
 
 use super::axes::{Pose, Quat, Vec3};
 use serde::Serialize;
@@ -238,135 +239,13 @@ fn time_schema(description: &str) -> Value {
     })
 }
 
-fn numbers_schema(title: &str, description: &str, keys: &[&str]) -> Value {
-    let mut props = serde_json::Map::new();
-    for k in keys {
-        props.insert((*k).into(), json!({"type": "number"}));
-    }
-    json!({"title": title, "description": description, "type": "object", "properties": props})
-}
+/// Foxglove's official JSON schema of `foxglove.FrameTransform`, byte for byte: foxglove-sdk
+/// `schemas/jsonschema/FrameTransform.json` (MIT; `foxglove/schemas/LICENSE`).
+pub const FRAME_TRANSFORM_SCHEMA: &str = include_str!("../../foxglove/schemas/FrameTransform.json");
 
-fn vector3_schema(description: &str) -> Value {
-    numbers_schema("foxglove.Vector3", description, &["x", "y", "z"])
-}
-
-fn quaternion_schema(description: &str) -> Value {
-    numbers_schema("foxglove.Quaternion", description, &["x", "y", "z", "w"])
-}
-
-fn color_schema() -> Value {
-    numbers_schema("foxglove.Color", "RGBA, 0..1", &["r", "g", "b", "a"])
-}
-
-fn pose_schema() -> Value {
-    json!({
-        "title": "foxglove.Pose",
-        "type": "object",
-        "properties": {
-            "position": vector3_schema("Position"),
-            "orientation": quaternion_schema("Orientation")
-        }
-    })
-}
-
-fn array_of(items: Value, description: &str) -> Value {
-    json!({"type": "array", "items": items, "description": description})
-}
-
-/// JSON schema of `foxglove.FrameTransform`.
-pub fn frame_transform_schema() -> Value {
-    json!({
-        "title": "foxglove.FrameTransform",
-        "description": "A transform between two reference frames in 3D space",
-        "type": "object",
-        "properties": {
-            "timestamp": time_schema("Timestamp of transform"),
-            "parent_frame_id": {"type": "string", "description": "Name of the parent frame"},
-            "child_frame_id": {"type": "string", "description": "Name of the child frame"},
-            "translation": vector3_schema("Translation component of the transform"),
-            "rotation": quaternion_schema("Rotation component of the transform")
-        }
-    })
-}
-
-/// JSON schema of `foxglove.SceneUpdate` (the primitive kinds this recorder writes are
-/// described in full; the others are empty arrays).
-pub fn scene_update_schema() -> Value {
-    let cube = json!({
-        "title": "foxglove.CubePrimitive",
-        "type": "object",
-        "properties": {
-            "pose": pose_schema(),
-            "size": vector3_schema("Size of the cube along each axis"),
-            "color": color_schema()
-        }
-    });
-    let cylinder = json!({
-        "title": "foxglove.CylinderPrimitive",
-        "type": "object",
-        "properties": {
-            "pose": pose_schema(),
-            "size": vector3_schema("Size of the cylinder's bounding box"),
-            "bottom_scale": {"type": "number"},
-            "top_scale": {"type": "number"},
-            "color": color_schema()
-        }
-    });
-    let triangles = json!({
-        "title": "foxglove.TriangleListPrimitive",
-        "type": "object",
-        "properties": {
-            "pose": pose_schema(),
-            "points": array_of(vector3_schema("Vertex"), "Vertices"),
-            "color": color_schema(),
-            "colors": array_of(color_schema(), "Per-vertex colors"),
-            "indices": array_of(json!({"type": "integer", "minimum": 0}), "Indices into points")
-        }
-    });
-    let key_value = json!({
-        "title": "foxglove.KeyValuePair",
-        "type": "object",
-        "properties": {"key": {"type": "string"}, "value": {"type": "string"}}
-    });
-    let unused = |d: &str| array_of(json!({"type": "object"}), d);
-    let entity = json!({
-        "title": "foxglove.SceneEntity",
-        "type": "object",
-        "properties": {
-            "timestamp": time_schema("Timestamp of the entity"),
-            "frame_id": {"type": "string", "description": "Frame of reference"},
-            "id": {"type": "string", "description": "Identifier for the entity"},
-            "lifetime": {
-                "type": "object",
-                "title": "duration",
-                "description": "Zero: shown until replaced or deleted",
-                "properties": {
-                    "sec": {"type": "integer"},
-                    "nsec": {"type": "integer", "minimum": 0, "maximum": 999_999_999}
-                }
-            },
-            "frame_locked": {"type": "boolean"},
-            "metadata": array_of(key_value, "Key-value pairs"),
-            "arrows": unused("Arrow primitives"),
-            "cubes": array_of(cube, "Cube primitives"),
-            "spheres": unused("Sphere primitives"),
-            "cylinders": array_of(cylinder, "Cylinder primitives"),
-            "lines": unused("Line primitives"),
-            "triangles": array_of(triangles, "Triangle list primitives"),
-            "texts": unused("Text primitives"),
-            "models": unused("Model primitives")
-        }
-    });
-    json!({
-        "title": "foxglove.SceneUpdate",
-        "description": "An update to the entities displayed in a 3D scene",
-        "type": "object",
-        "properties": {
-            "deletions": unused("Scene entities to delete"),
-            "entities": array_of(entity, "Scene entities to add or replace")
-        }
-    })
-}
+/// Foxglove's official JSON schema of `foxglove.SceneUpdate`, byte for byte: foxglove-sdk
+/// `schemas/jsonschema/SceneUpdate.json` (MIT; `foxglove/schemas/LICENSE`).
+pub const SCENE_UPDATE_SCHEMA: &str = include_str!("../../foxglove/schemas/SceneUpdate.json");
 
 /// JSON schema of `halfcar.Signals`.
 pub fn signals_schema() -> Value {
@@ -429,7 +308,7 @@ mod tests {
     fn an_entity_serializes_every_primitive_list() {
         let v = serde_json::to_value(SceneEntity::new("world", "road", false)).unwrap();
         let keys: Vec<&str> = v.as_object().unwrap().keys().map(|k| k.as_str()).collect();
-        let schema = scene_update_schema();
+        let schema: Value = serde_json::from_str(SCENE_UPDATE_SCHEMA).unwrap();
         let props = &schema["properties"]["entities"]["items"]["properties"];
         let schema_keys: Vec<&str> = props
             .as_object()

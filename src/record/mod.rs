@@ -71,7 +71,7 @@ mod axes;
 mod messages;
 mod scene3d;
 
-pub use messages::Time;
+pub use messages::{Time, FRAME_TRANSFORM_SCHEMA, SCENE_UPDATE_SCHEMA};
 
 use crate::engine::Sample;
 use crate::output::{AtomicFile, WriteError};
@@ -162,7 +162,8 @@ impl LinearPoint {
 pub struct RecordOptions {
     /// Recording rate, Hz (> 0); capped at the physics rate.
     pub rate_hz: f64,
-    /// The scene file's text, stored in the metadata record (`scene_toml`).
+    /// The scene file's text as TOML, stored in the metadata record (`scene_toml`;
+    /// [`crate::scene::SceneDocument::toml_text`] gives it for a JSON scene too).
     pub scene_text: Option<String>,
     /// The command that made the recording (`run`, `compare`), stored in the metadata.
     pub command: String,
@@ -251,16 +252,19 @@ impl<W: Write + Seek> Recorder<W> {
             metadata: metadata(scene, options, rate_hz),
         })?;
         let no_meta = BTreeMap::new();
-        let mut schema = |name: &str, value: serde_json::Value| -> Result<u16, RecordError> {
-            let data = serde_json::to_vec(&value)?;
-            Ok(writer.add_schema(name, "jsonschema", &data)?)
+        let mut schema = |name: &str, data: &[u8]| -> Result<u16, RecordError> {
+            Ok(writer.add_schema(name, "jsonschema", data)?)
         };
         let tf_schema = schema(
             "foxglove.FrameTransform",
-            messages::frame_transform_schema(),
+            messages::FRAME_TRANSFORM_SCHEMA.as_bytes(),
         )?;
-        let scene_schema = schema("foxglove.SceneUpdate", messages::scene_update_schema())?;
-        let signals_schema = schema("halfcar.Signals", messages::signals_schema())?;
+        let scene_schema = schema(
+            "foxglove.SceneUpdate",
+            messages::SCENE_UPDATE_SCHEMA.as_bytes(),
+        )?;
+        let signals = serde_json::to_vec(&messages::signals_schema())?;
+        let signals_schema = schema("halfcar.Signals", &signals)?;
         let tf = writer.add_channel(tf_schema, TOPIC_TF, "json", &no_meta)?;
         let signals = writer.add_channel(signals_schema, TOPIC_SIGNALS, "json", &no_meta)?;
         let road = writer.add_channel(scene_schema, TOPIC_ROAD, "json", &no_meta)?;
