@@ -336,6 +336,12 @@ fn json_errors_name_the_key_and_the_line() {
             vec!["`vehicle.mass_kg` = -1 is out of range"],
         ),
         ("{", "{ x", vec!["line 1, column 3"]),
+        // A key with a newline (found by the fuzzer): quoted escaped, the message one line.
+        (
+            "\"mass_kg\": 103.5",
+            "\"mass\\nkg\": 103.5",
+            vec!["unknown field `mass\\nkg`"],
+        ),
     ] {
         assert!(good.contains(from), "{from}");
         let path = write(dir.path(), "bad.json", &good.replacen(from, to, 1));
@@ -343,6 +349,7 @@ fn json_errors_name_the_key_and_the_line() {
         let e = stderr(&out);
         assert_eq!(out.status.code(), Some(2), "{e}");
         assert!(e.contains("bad.json"), "{e}");
+        assert_eq!(e.trim().lines().count(), 1, "{e}");
         for n in needles {
             assert!(e.contains(n), "{n:?} in {e}");
         }

@@ -127,12 +127,26 @@ pub fn run(args: Args) -> Result<()> {
     Ok(())
 }
 
+/// An FRF error as the command line says it: naming the flag, or the scene file and key.
+fn frf_usage(args: &FrfArgs, e: frf::FrfError) -> UsageError {
+    UsageError(match e {
+        frf::FrfError::ZeroSpeed => format!(
+            "{}: `run.speed_kmh` = 0: the frequency response needs a speed > 0 (the wheelbase delay L/V)",
+            args.scene.display()
+        ),
+        frf::FrfError::BadRange { .. } => {
+            format!("--min-hz {} --max-hz {}: {e}", args.min_hz, args.max_hz)
+        }
+        frf::FrfError::TooFewPoints(_) => format!("--points {}: {e}", args.points),
+    })
+}
+
 pub fn run_frf(args: FrfArgs) -> Result<()> {
     let taken = super::stdout_taken(args.json, &[("--csv", args.csv.as_ref())])?;
     let scene = Scene::load(&args.scene)?;
     let t_solve = Instant::now();
     let resp = frf::frf_scene(&scene, args.min_hz, args.max_hz, args.points)
-        .map_err(|e| UsageError(e.to_string()))?;
+        .map_err(|e| frf_usage(&args, e))?;
     let solve_us = round_us(t_solve.elapsed());
     if let Some(path) = &args.csv {
         resp.to_table().save_csv(path)?;

@@ -22,9 +22,20 @@ impl LoadError {
     }
 }
 
+/// One line whatever the scene holds: a key or a value quoted from the file may carry a
+/// newline or another control character (JSON `"a\nb"`), shown escaped.
 impl fmt::Display for LoadError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}: {}", self.path.display(), self.error)
+        let message = self.error.to_string();
+        write!(f, "{}: ", self.path.display())?;
+        for c in message.chars() {
+            if c.is_control() {
+                write!(f, "{}", c.escape_default())?;
+            } else {
+                write!(f, "{c}")?;
+            }
+        }
+        Ok(())
     }
 }
 
@@ -244,5 +255,21 @@ mod tests {
             Some(("mas_kg", "one of `mass_kg`, `pitch_inertia_kg_m2`"))
         );
         assert_eq!(unknown_key("missing field `x`"), None);
+    }
+
+    #[test]
+    fn a_load_error_is_one_line() {
+        let e = LoadError::new(
+            Path::new("s.json"),
+            SceneError::BadChoice {
+                key: "engine.drive".into(),
+                value: "ri\ng\u{7}".into(),
+                allowed: "\"rig\"".into(),
+            },
+        );
+        assert_eq!(
+            e.to_string(),
+            "s.json: `engine.drive` = \"ri\\ng\\u{7}\" is not allowed; allowed: \"rig\""
+        );
     }
 }
