@@ -64,8 +64,10 @@
 //!
 //! [`RecordFile`] writes through [`AtomicFile`]: beside the target, renamed over it only on
 //! [`RecordFile::commit`]; dropped without a commit (a failed run, a panic) it removes the
-//! temporary file. A killed process leaves at most that dot-named temporary file, never a
-//! file at the target path.
+//! temporary file. An interrupted command removes it too
+//! ([`crate::output::remove_temporary_files`]); only a process killed outright (SIGKILL, a
+//! power cut) can leave that dot-named temporary file, never a half file at the target path.
+//! `-` streams the recording to stdout.
 
 mod axes;
 mod messages;
