@@ -101,6 +101,18 @@ fn a_dash_is_standard_output() {
     let out = halfcar_in(dir.path(), &["frf", &scene, "--csv", "-"]);
     assert!(out.stdout.starts_with(b"frequency_hz,"));
     assert!(!dir.path().join("-").exists());
+
+    // /dev/stdout (a link into /proc) is the process's own stdout, written in place: run as
+    // root, the old writer renamed a regular file over the link.
+    let out = halfcar_in(dir.path(), &["frf", &scene, "--csv", "/dev/stdout"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(out.stdout.starts_with(b"frequency_hz,"));
+    let link = std::fs::symlink_metadata("/dev/stdout").unwrap();
+    assert!(link.file_type().is_symlink(), "/dev/stdout is still a link");
 }
 
 #[test]
