@@ -64,14 +64,16 @@
 //!
 //! [`RecordFile`] writes through [`AtomicFile`]: beside the target, renamed over it only on
 //! [`RecordFile::commit`]; dropped without a commit (a failed run, a panic) it removes the
-//! temporary file. A killed process leaves at most that dot-named temporary file, never a
-//! file at the target path.
+//! temporary file. An interrupted command removes it too
+//! ([`crate::output::remove_temporary_files`]); only a process killed outright (SIGKILL, a
+//! power cut) can leave that dot-named temporary file, never a half file at the target path.
+//! `-` streams the recording to stdout.
 
 mod axes;
 mod messages;
 mod scene3d;
 
-pub use messages::Time;
+pub use messages::{Time, FRAME_TRANSFORM_SCHEMA, SCENE_UPDATE_SCHEMA};
 
 use crate::engine::Sample;
 use crate::output::{AtomicFile, WriteError};
@@ -162,7 +164,8 @@ impl LinearPoint {
 pub struct RecordOptions {
     /// Recording rate, Hz (> 0); capped at the physics rate.
     pub rate_hz: f64,
-    /// The scene file's text, stored in the metadata record (`scene_toml`).
+    /// The scene file's text as TOML, stored in the metadata record (`scene_toml`;
+    /// [`crate::scene::SceneDocument::toml_text`] gives it for a JSON scene too).
     pub scene_text: Option<String>,
     /// The command that made the recording (`run`, `compare`), stored in the metadata.
     pub command: String,
@@ -222,6 +225,17 @@ impl<W: Write + Seek> Recorder<W> {
     /// Starts a recording of `scene` into `w`: writes the header, schemas, channels, the
     /// metadata record and the static scene (road and car) at log time 0.
     pub fn new(w: W, scene: &Scene, options: &RecordOptions) -> Result<Recorder<W>, RecordError> {
+        Self::with_seeking(w, scene, options, true)
+    }
+
+    /// As [`Recorder::new`]; with `seek` false the writer never seeks back (it buffers each
+    /// chunk), for a `w` that only reports its position. The file's bytes are the same.
+    pub fn with_seeking(
+        w: W,
+        scene: &Scene,
+        options: &RecordOptions,
+        seek: bool,
+    ) -> Result<Recorder<W>, RecordError> {
         if !(options.rate_hz.is_finite() && options.rate_hz > 0.0) {
             return Err(RecordError::Rate(options.rate_hz));
         }
@@ -230,7 +244,8 @@ impl<W: Write + Seek> Recorder<W> {
         let opts = WriteOptions::new()
             .compression(Some(mcap::Compression::Lz4))
             .chunk_size(Some(CHUNK_SIZE_BYTES))
-            .profile("");
+            .profile("")
+            .disable_seeking(!seek);
         let mut writer = opts.create(w)?;
         // Metadata first, outside any chunk: a metadata record closes the open chunk, and a
         // chunk holding only schemas and channels would have no message index.
@@ -239,16 +254,19 @@ impl<W: Write + Seek> Recorder<W> {
             metadata: metadata(scene, options, rate_hz),
         })?;
         let no_meta = BTreeMap::new();
-        let mut schema = |name: &str, value: serde_json::Value| -> Result<u16, RecordError> {
-            let data = serde_json::to_vec(&value)?;
-            Ok(writer.add_schema(name, "jsonschema", &data)?)
+        let mut schema = |name: &str, data: &[u8]| -> Result<u16, RecordError> {
+            Ok(writer.add_schema(name, "jsonschema", data)?)
         };
         let tf_schema = schema(
             "foxglove.FrameTransform",
-            messages::frame_transform_schema(),
+            messages::FRAME_TRANSFORM_SCHEMA.as_bytes(),
         )?;
-        let scene_schema = schema("foxglove.SceneUpdate", messages::scene_update_schema())?;
-        let signals_schema = schema("halfcar.Signals", messages::signals_schema())?;
+        let scene_schema = schema(
+            "foxglove.SceneUpdate",
+            messages::SCENE_UPDATE_SCHEMA.as_bytes(),
+        )?;
+        let signals = serde_json::to_vec(&messages::signals_schema())?;
+        let signals_schema = schema("halfcar.Signals", &signals)?;
         let tf = writer.add_channel(tf_schema, TOPIC_TF, "json", &no_meta)?;
         let signals = writer.add_channel(signals_schema, TOPIC_SIGNALS, "json", &no_meta)?;
         let road = writer.add_channel(scene_schema, TOPIC_ROAD, "json", &no_meta)?;
@@ -423,7 +441,11 @@ fn metadata(scene: &Scene, options: &RecordOptions, rate_hz: f64) -> BTreeMap<St
     put("command", options.command.clone());
     put("scene_name", scene.name.clone());
     put("scene_toml", options.scene_text.clone().unwrap_or_default());
-    put("scene_validated", format!("{scene:#?}"));
+    // Serializing plain numbers, strings and lists cannot fail.
+    put(
+        "scene_validated",
+        serde_json::to_string_pretty(scene).unwrap_or_default(),
+    );
     put("record_hz", rate_hz.to_string());
     put("timestep_s", scene.run.timestep_s.to_string());
     put("duration_s", scene.run.duration_s.to_string());
@@ -469,11 +491,13 @@ fn metadata(scene: &Scene, options: &RecordOptions, rate_hz: f64) -> BTreeMap<St
 
 /// A recording to a file, written atomically ([`AtomicFile`]): into a temporary file beside
 /// the target, renamed over it by [`RecordFile::commit`]. Dropped without a commit, it
-/// removes the temporary file and leaves the target untouched.
+/// removes the temporary file and leaves the target untouched. A target that cannot seek
+/// (`-` for standard output, a FIFO) is streamed: the MCAP writer then keeps each chunk in
+/// memory until it is complete, and the bytes are the same as in a file.
 pub struct RecordFile {
     recorder: Recorder<AtomicFile>,
     target: PathBuf,
-    tmp: PathBuf,
+    tmp: Option<PathBuf>,
 }
 
 impl RecordFile {
@@ -484,10 +508,11 @@ impl RecordFile {
         options: &RecordOptions,
     ) -> Result<RecordFile, RecordError> {
         let file = AtomicFile::create(target)?;
-        let tmp = file.temp_path().to_path_buf();
+        let tmp = file.temp_path().map(Path::to_path_buf);
+        let seek = file.is_seekable();
         // On error the file drops and removes itself.
         Ok(RecordFile {
-            recorder: Recorder::new(file, scene, options)?,
+            recorder: Recorder::with_seeking(file, scene, options, seek)?,
             target: target.to_path_buf(),
             tmp,
         })
@@ -498,9 +523,9 @@ impl RecordFile {
         &self.target
     }
 
-    /// The temporary path being written.
-    pub fn temp_path(&self) -> &Path {
-        &self.tmp
+    /// The temporary path being written (none for a stream).
+    pub fn temp_path(&self) -> Option<&Path> {
+        self.tmp.as_deref()
     }
 
     /// Offers a sample ([`Recorder::observe`]).
