@@ -54,8 +54,8 @@ DEFAULT_WHEEL_MASS_KG = 2.0
 DEFAULT_MAX_DEFLECTION_SHARE = 0.25
 # The time constant of the contacts and of the rim-strike stop: MuJoCo's stiffest at a 1 ms
 # step (it raises any shorter one to two steps). Its default, 0.02 s, sinks the car 4-5 mm
-# into the road, lowers the body modes by 1.4-4 % and lets a tyre over the log reach twice
-# the rim-strike deflection (docs/performance.md); halfcar's contact and stop are stiff.
+# into the road, lowers the body modes by 1.4-4 % and lets a tyre over the log go 1.6 times
+# as deep as the rim strike (docs/performance.md); halfcar's contact and stop are stiff.
 CONTACT_TIMECONST_S = 0.002
 
 

@@ -9,8 +9,8 @@ the discontinuous rate u' never falls inside a step. The input is the exact half
 Prints peak heave, peak pitch (signed values of largest magnitude), the 2 % settling time
 after the rear pulse begins, and the response at the 1 ms grid points used by the tests.
 
-    pip install scipy   # dev tool only, never a dependency of halfcar
-    python3 benches/peers/reference_pulse.py
+    benches/peers/run.sh venv   # the pinned environment; dev tool only, never a dependency
+    target/peers-venv/bin/python benches/peers/reference_pulse.py
 """
 import numpy as np
 from scipy.integrate import solve_ivp
