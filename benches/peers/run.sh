@@ -150,7 +150,13 @@ run_sweep1000() {
 
 cd "$ROOT"
 what=${1:-all}
-make_venv
+case $what in
+    all | venv | lsim | step | check | sweep | sweep1000) make_venv ;;
+    *)
+        echo "run.sh: unknown peer '$what' (all, venv, lsim, step, check, sweep, sweep1000)" >&2
+        exit 2
+        ;;
+esac
 case $what in
     venv) ;;
     lsim | step | check | sweep | sweep1000)
@@ -164,9 +170,5 @@ case $what in
         run_check
         run_sweep
         run_sweep1000
-        ;;
-    *)
-        echo "run.sh: unknown peer '$what' (all, venv, lsim, step, check, sweep, sweep1000)" >&2
-        exit 2
         ;;
 esac
