@@ -2,14 +2,25 @@
 //! comparison use: peaks, band exits, settling, NRMSE, active intervals.
 //!
 //! Every function takes plain slices (times in s, values in their own unit) and imports
-//! nothing else of the crate.
+//! nothing else of the crate; [`running`] keeps the same metrics sample by sample, and the
+//! functions here are its accumulators run over a slice.
+
+pub mod running;
+
+use running::{BandExit, Intervals, Nrmse, Peak};
 
 /// The value of largest magnitude, signed (0 for an empty slice).
 pub fn peak_signed(values: &[f64]) -> f64 {
-    values
-        .iter()
-        .copied()
-        .fold(0.0, |best, v| if v.abs() > best.abs() { v } else { best })
+    peak(values).value
+}
+
+/// The [`Peak`] of a series, times counted in samples.
+fn peak(values: &[f64]) -> Peak {
+    let mut p = Peak::default();
+    for &v in values {
+        p.push(0.0, v);
+    }
+    p
 }
 
 /// Largest absolute value of a series (0 for an empty one).
@@ -19,27 +30,18 @@ pub fn peak_abs(values: &[f64]) -> f64 {
 
 /// Index of the value of largest magnitude, the first of equal ones (0 for an empty slice).
 pub fn argmax_abs(values: &[f64]) -> usize {
-    (0..values.len())
-        .max_by(|&a, &b| values[a].abs().total_cmp(&values[b].abs()).then(b.cmp(&a)))
-        .unwrap_or(0)
+    peak(values).index
 }
 
 /// The time at which `values` last leave the band |v| ≤ `band`·max|v|, interpolated
 /// linearly between the samples either side, s. `Some(t[0])` if they never leave it, `None`
 /// if they are still outside it at the last sample.
 pub fn band_exit_s(t_s: &[f64], values: &[f64], band: f64) -> Option<f64> {
-    let n = t_s.len().min(values.len());
-    let limit = band * peak_signed(&values[..n]).abs();
-    let last_out = (0..n).rev().find(|&k| values[k].abs() > limit);
-    match last_out {
-        None => t_s.first().copied(),
-        Some(k) if k + 1 >= n => None,
-        Some(k) => {
-            let a = values[k].abs() - limit;
-            let b = values[k + 1].abs() - limit;
-            Some(t_s[k] + (t_s[k + 1] - t_s[k]) * a / (a - b))
-        }
+    let mut exit = BandExit::new(band);
+    for (&t, &v) in t_s.iter().zip(values) {
+        exit.push(t, v);
     }
+    exit.exit_s()
 }
 
 /// Share of the peak magnitude within which a settled series stays.
@@ -65,19 +67,11 @@ pub fn nrmse(x: &[f64], reference: &[f64]) -> f64 {
 /// unit), so that a reference that barely moves (a flat road) gives the error against a
 /// resolution, not a division by zero. NaN when empty, or when both are 0.
 pub fn nrmse_with_floor(x: &[f64], reference: &[f64], min_range: f64) -> f64 {
-    let n = x.len().min(reference.len());
-    if n == 0 {
-        return f64::NAN;
+    let mut e = Nrmse::default();
+    for (&x, &r) in x.iter().zip(reference) {
+        e.push(x, r);
     }
-    let sq: f64 = (0..n).map(|i| (x[i] - reference[i]).powi(2)).sum();
-    let (lo, hi) = reference[..n]
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
-            (lo.min(v), hi.max(v))
-        });
-    let range = hi - lo;
-    let scale = if range >= min_range { range } else { min_range };
-    (sq / n as f64).sqrt() / scale
+    e.value(min_range)
 }
 
 /// When a sampled input first departs from rest: the time of the last sample with
@@ -96,22 +90,11 @@ pub fn active_intervals(t_s: &[f64], y: &[f64], tolerance: f64) -> Vec<(f64, f64
 /// Time intervals in which `flags` hold, as (start, end) pairs, s: from the last sample
 /// before the flag rises to the first one after it falls (or the last sample).
 pub fn intervals_where(t_s: &[f64], flags: impl IntoIterator<Item = bool>) -> Vec<(f64, f64)> {
-    let mut out = Vec::new();
-    let mut start = None;
-    for (k, (&t, on)) in t_s.iter().zip(flags).enumerate() {
-        match (on, start) {
-            (true, None) => start = Some(t_s[k.saturating_sub(1)]),
-            (false, Some(s)) => {
-                out.push((s, t));
-                start = None;
-            }
-            _ => {}
-        }
+    let mut intervals = Intervals::default();
+    for (&t, on) in t_s.iter().zip(flags) {
+        intervals.push(t, 0.0, on, f64::min);
     }
-    if let (Some(s), Some(&end)) = (start, t_s.last()) {
-        out.push((s, end));
-    }
-    out
+    intervals.finish().into_iter().map(|(a, b, _)| (a, b)).collect()
 }
 
 /// The first time `y` crosses below `level`, interpolated between the samples either side, s.
