@@ -1,4 +1,5 @@
-//! The exact one-step map of the half car for a first-order-hold input, and its recurrence.
+//! The exact one-step map of the half car for a first-order-hold input ([`super::stepper`]
+//! runs its recurrence).
 //!
 //! The equations of motion M q̈ + C q̇ + K q = B_k u + B_c u̇ ([`HalfCarMatrices`]) have the
 //! input rate u̇ on the right. Sampling u̇ like an ordinary input is what makes
@@ -95,42 +96,6 @@ impl<const N: usize, const S: usize> DiscreteModel<N, S> {
             }
         })
     }
-
-    /// Runs the recurrence over the inputs `uf`, `ur` from `z0`, handing each state (z₀
-    /// first) to `visit`. The input terms, independent of z, overlap the Φ·z chain, and the
-    /// products are summed pairwise.
-    pub fn recur(&self, z0: [f64; S], uf: &[f64], ur: &[f64], mut visit: impl FnMut(&[f64; S])) {
-        let phi: [[f64; S]; S] = std::array::from_fn(|i| std::array::from_fn(|j| self.phi[(i, j)]));
-        let g0: [[f64; 2]; S] = std::array::from_fn(|i| [self.g0[(i, 0)], self.g0[(i, 1)]]);
-        let g1: [[f64; 2]; S] = std::array::from_fn(|i| [self.g1[(i, 0)], self.g1[(i, 1)]]);
-        let mut z = z0;
-        visit(&z);
-        for k in 1..uf.len().min(ur.len()) {
-            let (a0, a1, b0, b1) = (uf[k - 1], ur[k - 1], uf[k], ur[k]);
-            let w: [f64; S] = std::array::from_fn(|i| {
-                g0[i][0] * a0 + g0[i][1] * a1 + g1[i][0] * b0 + g1[i][1] * b1
-            });
-            z = std::array::from_fn(|i| pairwise_dot(&phi[i], &z) + w[i]);
-            visit(&z);
-        }
-    }
-}
-
-/// Σ a_j·b_j, summed as a balanced tree ((a₀b₀ + a₁b₁) + (a₂b₂ + a₃b₃)) + …, which lets the
-/// products run in parallel.
-#[inline(always)]
-fn pairwise_dot<const S: usize>(a: &[f64; S], b: &[f64; S]) -> f64 {
-    fn tree(a: &[f64], b: &[f64]) -> f64 {
-        match a.len() {
-            1 => a[0] * b[0],
-            2 => a[0] * b[0] + a[1] * b[1],
-            n => {
-                let h = n / 2;
-                tree(&a[..h], &b[..h]) + tree(&a[h..], &b[h..])
-            }
-        }
-    }
-    tree(a, b)
 }
 
 impl Discretization {

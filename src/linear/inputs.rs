@@ -7,6 +7,7 @@
 //! own state.
 
 use super::response::ResponseError;
+use super::stepper::InputSample;
 use crate::road::envelope::Envelope;
 use crate::scene::{Obstacle, Scene};
 use crate::vehicle::AxleId;
@@ -36,6 +37,24 @@ impl WheelInputs {
     /// True when there are no samples.
     pub fn is_empty(&self) -> bool {
         self.t_s.is_empty()
+    }
+
+    /// Sample `k`.
+    pub fn sample(&self, k: usize) -> InputSample {
+        InputSample {
+            t_s: self.t_s[k],
+            height_m: [self.front_m[k], self.rear_m[k]],
+            rate_m_s: [self.front_rate_m_s[k], self.rear_rate_m_s[k]],
+        }
+    }
+
+    /// Appends a sample.
+    pub fn push(&mut self, u: &InputSample) {
+        self.t_s.push(u.t_s);
+        self.front_m.push(u.height_m[0]);
+        self.rear_m.push(u.height_m[1]);
+        self.front_rate_m_s.push(u.rate_m_s[0]);
+        self.rear_rate_m_s.push(u.rate_m_s[1]);
     }
 
     /// Inputs from sampled heights alone (for example measured wheel paths), with
@@ -75,7 +94,25 @@ pub fn pulse_at(amplitude_m: f64, omega_rad_s: f64, start_s: f64, t_s: f64) -> (
     }
 }
 
-/// The road inputs of a scene at its timestep, t_k = k·dt for k = 0..=steps.
+/// The road inputs of a scene at its timestep, t_k = k·dt for k = 0..=steps
+/// ([`RoadSampler`] at every sample).
+pub fn road_inputs(scene: &Scene) -> Result<WheelInputs, ResponseError> {
+    let sampler = RoadSampler::new(scene)?;
+    let n = scene.run.steps() + 1;
+    let mut inputs = WheelInputs {
+        t_s: Vec::with_capacity(n),
+        front_m: Vec::with_capacity(n),
+        rear_m: Vec::with_capacity(n),
+        front_rate_m_s: Vec::with_capacity(n),
+        rear_rate_m_s: Vec::with_capacity(n),
+    };
+    for k in 0..n {
+        inputs.push(&sampler.at(k));
+    }
+    Ok(inputs)
+}
+
+/// A scene's road inputs one sample at a time.
 ///
 /// - Pulses are prescribed at the wheel centres (under the tyres of a car with tyres), the
 ///   rear `rear_lag_s` after the front.
@@ -84,52 +121,74 @@ pub fn pulse_at(amplitude_m: f64, omega_rad_s: f64, start_s: f64, t_s: f64) -> (
 ///   rate is V times the envelope's slope.
 /// - Several obstacles: the geometric road is one surface (see [`crate::road::Road`]), and
 ///   pulses add to its envelope.
-pub fn road_inputs(scene: &Scene) -> Result<WheelInputs, ResponseError> {
-    let n = scene.run.steps() + 1;
-    let dt = scene.run.timestep_s;
-    let v = scene.run.speed_m_s();
-    let wheelbase = scene.vehicle.wheelbase_m();
-    let t_s: Vec<f64> = (0..n).map(|k| k as f64 * dt).collect();
-    let mut inputs = WheelInputs {
-        front_m: vec![0.0; n],
-        rear_m: vec![0.0; n],
-        front_rate_m_s: vec![0.0; n],
-        rear_rate_m_s: vec![0.0; n],
-        t_s,
-    };
-    let shapes = scene.geometric_shapes();
-    if !shapes.is_empty() {
-        for (axle, offset) in [(AxleId::Front, 0.0), (AxleId::Rear, -wheelbase)] {
-            let env = Envelope::new(&shapes, scene.vehicle.axle(axle).wheel_radius_m)?;
-            let (h, r) = match axle {
-                AxleId::Front => (&mut inputs.front_m, &mut inputs.front_rate_m_s),
-                AxleId::Rear => (&mut inputs.rear_m, &mut inputs.rear_rate_m_s),
-            };
-            for k in 0..n {
-                let s = env.support(v * inputs.t_s[k] + offset);
-                h[k] = s.rise_m;
-                r[k] = v * s.slope;
+#[derive(Debug, Clone)]
+pub struct RoadSampler {
+    timestep_s: f64,
+    speed_m_s: f64,
+    /// Each axle's envelope and its offset along the road, m (none without geometry).
+    envelopes: Option<[(Envelope, f64); 2]>,
+    /// (amplitude m, ω rad/s, start s, rear lag s) of each pulse.
+    pulses: Vec<(f64, f64, f64, f64)>,
+}
+
+impl RoadSampler {
+    /// The sampler of `scene`'s road at its timestep and speed.
+    pub fn new(scene: &Scene) -> Result<RoadSampler, ResponseError> {
+        let shapes = scene.geometric_shapes();
+        let wheelbase = scene.vehicle.wheelbase_m();
+        let envelope = |axle: AxleId| Envelope::new(&shapes, scene.vehicle.axle(axle).wheel_radius_m);
+        let envelopes = if shapes.is_empty() {
+            None
+        } else {
+            Some([
+                (envelope(AxleId::Front)?, 0.0),
+                (envelope(AxleId::Rear)?, -wheelbase),
+            ])
+        };
+        let pulses = scene
+            .obstacles
+            .iter()
+            .filter_map(|o| match *o {
+                Obstacle::Pulse {
+                    amplitude_m,
+                    omega_rad_s,
+                    start_s,
+                    rear_lag_s,
+                } => Some((amplitude_m, omega_rad_s, start_s, rear_lag_s)),
+                _ => None,
+            })
+            .collect();
+        Ok(RoadSampler {
+            timestep_s: scene.run.timestep_s,
+            speed_m_s: scene.run.speed_m_s(),
+            envelopes,
+            pulses,
+        })
+    }
+
+    /// The inputs at sample `k` (t = k·dt).
+    pub fn at(&self, k: usize) -> InputSample {
+        let t = k as f64 * self.timestep_s;
+        let v = self.speed_m_s;
+        let mut u = InputSample {
+            t_s: t,
+            ..InputSample::default()
+        };
+        if let Some(envelopes) = &self.envelopes {
+            for (w, (env, offset)) in envelopes.iter().enumerate() {
+                let s = env.support(v * t + offset);
+                u.height_m[w] = s.rise_m;
+                u.rate_m_s[w] = v * s.slope;
             }
         }
-    }
-    for o in &scene.obstacles {
-        if let Obstacle::Pulse {
-            amplitude_m,
-            omega_rad_s,
-            start_s,
-            rear_lag_s,
-        } = *o
-        {
-            for k in 0..n {
-                let t = inputs.t_s[k];
-                let (hf, rf) = pulse_at(amplitude_m, omega_rad_s, start_s, t);
-                let (hr, rr) = pulse_at(amplitude_m, omega_rad_s, start_s + rear_lag_s, t);
-                inputs.front_m[k] += hf;
-                inputs.front_rate_m_s[k] += rf;
-                inputs.rear_m[k] += hr;
-                inputs.rear_rate_m_s[k] += rr;
-            }
+        for &(amplitude_m, omega_rad_s, start_s, rear_lag_s) in &self.pulses {
+            let (hf, rf) = pulse_at(amplitude_m, omega_rad_s, start_s, t);
+            let (hr, rr) = pulse_at(amplitude_m, omega_rad_s, start_s + rear_lag_s, t);
+            u.height_m[0] += hf;
+            u.rate_m_s[0] += rf;
+            u.height_m[1] += hr;
+            u.rate_m_s[1] += rr;
         }
+        u
     }
-    Ok(inputs)
 }

@@ -4,9 +4,11 @@
 //! - [`model`]: mass, damping, stiffness and input matrices;
 //! - [`mod@modes`]: undamped modes (generalized symmetric eigenproblem), oscillation centres,
 //!   bounce/pitch/wheel-hop classification, damped modes from the state matrix;
-//! - [`discrete`]: the exact discretization (matrix exponential) and its recurrence;
+//! - [`discrete`]: the exact discretization (matrix exponential);
+//! - [`stepper`]: its recurrence and the outputs, one sample at a time;
 //! - [`response`]: the time response to road inputs ([`inputs`]) and its outputs;
 //! - [`frf`]: frequency response with the wheelbase delay;
+//! - [`summary`]: a response's peaks, settling and tyre extremes, kept as it is stepped;
 //! - [`validity`]: where the model with tyres predicts its own invalidity.
 
 mod dims;
@@ -16,7 +18,8 @@ pub mod inputs;
 pub mod model;
 pub mod modes;
 pub mod response;
-mod tyred;
+pub mod stepper;
+pub mod summary;
 pub mod validity;
 
 pub use discrete::{Discretization, Discretization4};

@@ -11,9 +11,12 @@ use crate::output::Table;
 use crate::road::envelope::EnvelopeError;
 use crate::scene::{InitialState, Scene};
 use crate::series::peak_signed;
+use super::inputs::RoadSampler;
+use super::summary::ResponseSummary;
 use crate::vehicle::{AxleId, Vehicle};
 
 pub use super::discrete::{DiscreteModel, Discretization, Discretization4};
+pub use super::stepper::{InputSample, LinearSample, LinearStepper, LinearWheel};
 pub use super::inputs::{pulse_at, road_inputs, WheelInputs};
 
 /// An error of [`simulate`].
@@ -143,39 +146,82 @@ impl LinearResponse {
         }
     }
 
+    /// The names (with units) of the body's columns, in CSV order.
+    pub const COLUMNS: [&'static str; 14] = [
+        "t_s",
+        "heave_m",
+        "pitch_rad",
+        "heave_velocity_m_s",
+        "pitch_velocity_rad_s",
+        "heave_acceleration_m_s2",
+        "pitch_acceleration_rad_s2",
+        "front_input_m",
+        "rear_input_m",
+        "front_deflection_m",
+        "rear_deflection_m",
+        "front_force_n",
+        "rear_force_n",
+        "seat_acceleration_m_s2",
+    ];
+
+    /// The names of the tyre columns, after [`LinearResponse::COLUMNS`].
+    pub const TYRE_COLUMNS: [&'static str; 6] = [
+        "front_hub_m",
+        "rear_hub_m",
+        "front_tyre_deflection_m",
+        "rear_tyre_deflection_m",
+        "front_tyre_force_n",
+        "rear_tyre_force_n",
+    ];
+
+    /// The CSV's column names of a response with or without tyres.
+    pub fn column_names(tyres: bool) -> Vec<&'static str> {
+        let tyre: &[&str] = if tyres { &Self::TYRE_COLUMNS } else { &[] };
+        Self::COLUMNS.iter().chain(tyre).copied().collect()
+    }
+
     /// Every column by name (with its unit), in CSV order; the tyre columns only when present.
     pub fn columns(&self) -> Vec<(&'static str, &Vec<f64>)> {
-        let mut c = vec![
-            ("t_s", &self.t_s),
-            ("heave_m", &self.heave_m),
-            ("pitch_rad", &self.pitch_rad),
-            ("heave_velocity_m_s", &self.heave_velocity_m_s),
-            ("pitch_velocity_rad_s", &self.pitch_velocity_rad_s),
-            ("heave_acceleration_m_s2", &self.heave_acceleration_m_s2),
-            ("pitch_acceleration_rad_s2", &self.pitch_acceleration_rad_s2),
-            ("front_input_m", &self.front_input_m),
-            ("rear_input_m", &self.rear_input_m),
-            ("front_deflection_m", &self.front_deflection_m),
-            ("rear_deflection_m", &self.rear_deflection_m),
-            ("front_force_n", &self.front_force_n),
-            ("rear_force_n", &self.rear_force_n),
-            ("seat_acceleration_m_s2", &self.seat_acceleration_m_s2),
+        let body = [
+            &self.t_s,
+            &self.heave_m,
+            &self.pitch_rad,
+            &self.heave_velocity_m_s,
+            &self.pitch_velocity_rad_s,
+            &self.heave_acceleration_m_s2,
+            &self.pitch_acceleration_rad_s2,
+            &self.front_input_m,
+            &self.rear_input_m,
+            &self.front_deflection_m,
+            &self.rear_deflection_m,
+            &self.front_force_n,
+            &self.rear_force_n,
+            &self.seat_acceleration_m_s2,
         ];
-        if self.has_tyres() {
-            c.extend([
-                ("front_hub_m", &self.front_hub_m),
-                ("rear_hub_m", &self.rear_hub_m),
-                ("front_tyre_deflection_m", &self.front_tyre_deflection_m),
-                ("rear_tyre_deflection_m", &self.rear_tyre_deflection_m),
-                ("front_tyre_force_n", &self.front_tyre_force_n),
-                ("rear_tyre_force_n", &self.rear_tyre_force_n),
-            ]);
-        }
-        c
+        let tyre = [
+            &self.front_hub_m,
+            &self.rear_hub_m,
+            &self.front_tyre_deflection_m,
+            &self.rear_tyre_deflection_m,
+            &self.front_tyre_force_n,
+            &self.rear_tyre_force_n,
+        ];
+        let tyre: &[&Vec<f64>] = if self.has_tyres() { &tyre } else { &[] };
+        Self::column_names(self.has_tyres())
+            .into_iter()
+            .zip(body.iter().chain(tyre).copied())
+            .collect()
     }
 
     fn clear(&mut self) {
-        for c in [
+        for c in self.columns_mut(true) {
+            c.clear();
+        }
+    }
+
+    /// The body's columns and, with `tyres`, the tyre columns.
+    fn columns_mut(&mut self, tyres: bool) -> Vec<&mut Vec<f64>> {
+        let mut c = vec![
             &mut self.t_s,
             &mut self.heave_m,
             &mut self.pitch_rad,
@@ -190,14 +236,98 @@ impl LinearResponse {
             &mut self.front_force_n,
             &mut self.rear_force_n,
             &mut self.seat_acceleration_m_s2,
-            &mut self.front_hub_m,
-            &mut self.rear_hub_m,
-            &mut self.front_tyre_deflection_m,
-            &mut self.rear_tyre_deflection_m,
-            &mut self.front_tyre_force_n,
-            &mut self.rear_tyre_force_n,
-        ] {
-            c.clear();
+        ];
+        if tyres {
+            c.extend([
+                &mut self.front_hub_m,
+                &mut self.rear_hub_m,
+                &mut self.front_tyre_deflection_m,
+                &mut self.rear_tyre_deflection_m,
+                &mut self.front_tyre_force_n,
+                &mut self.rear_tyre_force_n,
+            ]);
+        }
+        c
+    }
+
+    /// Room for `n` more samples in every column it will fill.
+    fn reserve(&mut self, n: usize, tyres: bool) {
+        for c in self.columns_mut(tyres) {
+            c.reserve(n);
+        }
+    }
+
+    /// Sample `k` (the tyre outputs 0 for a rigid wheel).
+    pub fn sample(&self, k: usize) -> LinearSample {
+        let tyre = |c: &[f64]| c.get(k).copied().unwrap_or(0.0);
+        let wheel = |w: usize| {
+            let [d, f, h, td, tf] = if w == 0 {
+                [
+                    &self.front_deflection_m,
+                    &self.front_force_n,
+                    &self.front_hub_m,
+                    &self.front_tyre_deflection_m,
+                    &self.front_tyre_force_n,
+                ]
+            } else {
+                [
+                    &self.rear_deflection_m,
+                    &self.rear_force_n,
+                    &self.rear_hub_m,
+                    &self.rear_tyre_deflection_m,
+                    &self.rear_tyre_force_n,
+                ]
+            };
+            LinearWheel {
+                deflection_m: d[k],
+                force_n: f[k],
+                hub_m: tyre(h),
+                tyre_deflection_m: tyre(td),
+                tyre_force_n: tyre(tf),
+            }
+        };
+        LinearSample {
+            t_s: self.t_s[k],
+            heave_m: self.heave_m[k],
+            pitch_rad: self.pitch_rad[k],
+            heave_velocity_m_s: self.heave_velocity_m_s[k],
+            pitch_velocity_rad_s: self.pitch_velocity_rad_s[k],
+            heave_acceleration_m_s2: self.heave_acceleration_m_s2[k],
+            pitch_acceleration_rad_s2: self.pitch_acceleration_rad_s2[k],
+            seat_acceleration_m_s2: self.seat_acceleration_m_s2[k],
+            input: InputSample {
+                t_s: self.t_s[k],
+                height_m: [self.front_input_m[k], self.rear_input_m[k]],
+                rate_m_s: [0.0; 2],
+            },
+            wheels: [wheel(0), wheel(1)],
+        }
+    }
+
+    /// Appends a sample; the tyre columns with `tyres`.
+    pub fn push(&mut self, s: &LinearSample, tyres: bool) {
+        let [f, r] = &s.wheels;
+        self.t_s.push(s.t_s);
+        self.heave_m.push(s.heave_m);
+        self.pitch_rad.push(s.pitch_rad);
+        self.heave_velocity_m_s.push(s.heave_velocity_m_s);
+        self.pitch_velocity_rad_s.push(s.pitch_velocity_rad_s);
+        self.heave_acceleration_m_s2.push(s.heave_acceleration_m_s2);
+        self.pitch_acceleration_rad_s2.push(s.pitch_acceleration_rad_s2);
+        self.front_input_m.push(s.input.height_m[0]);
+        self.rear_input_m.push(s.input.height_m[1]);
+        self.front_deflection_m.push(f.deflection_m);
+        self.rear_deflection_m.push(r.deflection_m);
+        self.front_force_n.push(f.force_n);
+        self.rear_force_n.push(r.force_n);
+        self.seat_acceleration_m_s2.push(s.seat_acceleration_m_s2);
+        if tyres {
+            self.front_hub_m.push(f.hub_m);
+            self.rear_hub_m.push(r.hub_m);
+            self.front_tyre_deflection_m.push(f.tyre_deflection_m);
+            self.rear_tyre_deflection_m.push(r.tyre_deflection_m);
+            self.front_tyre_force_n.push(f.tyre_force_n);
+            self.rear_tyre_force_n.push(r.tyre_force_n);
         }
     }
 
@@ -276,85 +406,13 @@ pub fn simulate_into(
         return Err(ResponseError::BadTimestep(timestep_s));
     }
     let n = check_inputs(inputs)?;
-    match Discretization4::new(vehicle, timestep_s) {
-        Some(d) => super::tyred::simulate(vehicle, &d?, inputs, initial, n, out),
-        None => {
-            let d = Discretization::new(vehicle, timestep_s)?;
-            rigid(vehicle, &d, inputs, initial, n, out)
-        }
+    let mut stepper = LinearStepper::new(vehicle, timestep_s, initial)?;
+    let tyres = stepper.has_tyres();
+    out.reserve(n, tyres);
+    for k in 0..n {
+        out.push(&stepper.step(&inputs.sample(k)), tyres);
     }
-    out.t_s.extend_from_slice(&inputs.t_s);
-    out.front_input_m.extend_from_slice(&inputs.front_m);
-    out.rear_input_m.extend_from_slice(&inputs.rear_m);
     Ok(())
-}
-
-/// The paper's car: the recurrence, then the outputs at every sample.
-fn rigid(
-    vehicle: &Vehicle,
-    d: &Discretization,
-    inputs: &WheelInputs,
-    initial: &InitialState,
-    n: usize,
-    out: &mut LinearResponse,
-) {
-    let (uf, ur) = (&inputs.front_m, &inputs.rear_m);
-    let (rf, rr) = (&inputs.front_rate_m_s, &inputs.rear_rate_m_s);
-    for c in [
-        &mut out.heave_m,
-        &mut out.pitch_rad,
-        &mut out.heave_velocity_m_s,
-        &mut out.pitch_velocity_rad_s,
-    ] {
-        c.reserve(n);
-    }
-    // The velocity columns hold p = q̇ − M⁻¹B_c u until the output pass.
-    let z0 = d.initial_state(
-        [initial.heave_m, initial.pitch_rad],
-        [initial.heave_velocity_m_s, initial.pitch_velocity_rad_s],
-        [uf[0], ur[0]],
-    );
-    d.recur(z0, uf, ur, |z| {
-        out.heave_m.push(z[0]);
-        out.pitch_rad.push(z[1]);
-        out.heave_velocity_m_s.push(z[2]);
-        out.pitch_velocity_rad_s.push(z[3]);
-    });
-    let f = d.rate_feedthrough;
-    let x = [
-        vehicle.axle_x_m(AxleId::Front),
-        vehicle.axle_x_m(AxleId::Rear),
-    ];
-    let k = [
-        vehicle.front.stiffness_n_per_m,
-        vehicle.rear.stiffness_n_per_m,
-    ];
-    let c = [
-        vehicle.front.damping_ns_per_m,
-        vehicle.rear.damping_ns_per_m,
-    ];
-    let (m_inv, j_inv) = (1.0 / vehicle.mass_kg, 1.0 / vehicle.pitch_inertia_kg_m2);
-    for i in 0..n {
-        let (y, th) = (out.heave_m[i], out.pitch_rad[i]);
-        let v_y = out.heave_velocity_m_s[i] + f[(0, 0)] * uf[i] + f[(0, 1)] * ur[i];
-        let v_th = out.pitch_velocity_rad_s[i] + f[(1, 0)] * uf[i] + f[(1, 1)] * ur[i];
-        let d_f = uf[i] - (y + x[0] * th);
-        let d_r = ur[i] - (y + x[1] * th);
-        let f_f = k[0] * d_f + c[0] * (rf[i] - (v_y + x[0] * v_th));
-        let f_r = k[1] * d_r + c[1] * (rr[i] - (v_y + x[1] * v_th));
-        let a_y = m_inv * (f_f + f_r);
-        let a_th = j_inv * (x[0] * f_f + x[1] * f_r);
-        out.heave_velocity_m_s[i] = v_y;
-        out.pitch_velocity_rad_s[i] = v_th;
-        out.heave_acceleration_m_s2.push(a_y);
-        out.pitch_acceleration_rad_s2.push(a_th);
-        out.front_deflection_m.push(d_f);
-        out.rear_deflection_m.push(d_r);
-        out.front_force_n.push(f_f);
-        out.rear_force_n.push(f_r);
-        out.seat_acceleration_m_s2
-            .push(a_y + vehicle.seat_x_m * a_th);
-    }
 }
 
 /// The time response of a scene: its road inputs ([`road_inputs`]) from its initial state.
@@ -376,4 +434,65 @@ pub fn respond(scene: &Scene) -> Result<LinearResponse, ResponseError> {
         &scene.initial,
         scene.run.timestep_s,
     )
+}
+
+/// What [`respond_streamed`] keeps of a response: its summary and the cost of making it.
+#[derive(Debug, Clone)]
+pub struct StreamedResponse {
+    /// Peaks, settling, tyre extremes and warnings.
+    pub summary: ResponseSummary,
+    /// Steps (samples − 1).
+    pub steps: usize,
+    /// Wall time of the road inputs, µs.
+    pub inputs_us: f64,
+    /// Wall time of the stepping and its summary, µs.
+    pub solve_us: f64,
+}
+
+/// Samples per block of [`respond_streamed`].
+pub const BLOCK_SAMPLES: usize = 4096;
+
+/// The time response of a scene ([`respond`]) made a block of [`BLOCK_SAMPLES`] at a time and
+/// handed to `on_block` (when `blocks`), keeping only its summary: memory does not grow with
+/// the run. Without `blocks` no column is filled at all.
+pub fn respond_streamed(
+    scene: &Scene,
+    blocks: bool,
+    on_block: &mut impl FnMut(&LinearResponse),
+) -> Result<StreamedResponse, ResponseError> {
+    let t0 = std::time::Instant::now();
+    let road = RoadSampler::new(scene)?;
+    let mut inputs_s = t0.elapsed().as_secs_f64();
+    let mut solve_s = 0.0;
+    let mut stepper = LinearStepper::new(&scene.vehicle, scene.run.timestep_s, &scene.initial)?;
+    let tyres = stepper.has_tyres();
+    let mut summary = ResponseSummary::new(&scene.vehicle);
+    let n = scene.run.steps() + 1;
+    let mut u = Vec::with_capacity(BLOCK_SAMPLES.min(n));
+    let mut block = LinearResponse::default();
+    for start in (0..n).step_by(BLOCK_SAMPLES) {
+        let t = std::time::Instant::now();
+        u.clear();
+        u.extend((start..n.min(start + BLOCK_SAMPLES)).map(|k| road.at(k)));
+        let t_solve = std::time::Instant::now();
+        inputs_s += (t_solve - t).as_secs_f64();
+        block.clear();
+        for u in &u {
+            let s = stepper.step(u);
+            summary.push(&s);
+            if blocks {
+                block.push(&s, tyres);
+            }
+        }
+        solve_s += t_solve.elapsed().as_secs_f64();
+        if blocks {
+            on_block(&block);
+        }
+    }
+    Ok(StreamedResponse {
+        summary,
+        steps: n - 1,
+        inputs_us: inputs_s * 1e6,
+        solve_us: solve_s * 1e6,
+    })
 }

@@ -3,7 +3,9 @@
 //! a tyre deflection beyond the rim strike (the rim would hit the road).
 
 use super::response::LinearResponse;
-use crate::series::intervals_where;
+use super::stepper::LinearSample;
+use super::summary::ResponseSummary;
+use crate::series::running::Intervals;
 use crate::vehicle::{AxleId, Vehicle};
 use serde::Serialize;
 
@@ -33,53 +35,69 @@ impl TyreInterval {
     }
 }
 
-fn intervals(
-    r: &LinearResponse,
-    axle: AxleId,
-    values: &[f64],
-    outside: impl Fn(f64) -> bool,
-    pull: bool,
-) -> Vec<TyreInterval> {
-    let worse = if pull { f64::min } else { f64::max };
-    intervals_where(&r.t_s, values.iter().map(|&v| outside(v)))
-        .into_iter()
-        .map(|(start_s, end_s)| {
-            let worst = r
-                .t_s
-                .iter()
-                .zip(values)
-                .filter(|(t, _)| **t >= start_s && **t <= end_s)
-                .map(|(_, v)| *v)
-                .reduce(worse)
-                .unwrap_or(f64::NAN);
-            TyreInterval {
-                wheel: axle.name(),
-                start_s,
-                end_s,
-                min_force_n: pull.then_some(worst),
-                max_deflection_m: (!pull).then_some(worst),
-            }
-        })
-        .collect()
+/// The tyre warnings of a linear response, kept sample by sample: where a tyre force is below
+/// zero and where a tyre deflection is beyond the rim strike (nothing for a rigid wheel).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TyreWatch {
+    /// Each axle's rim-strike deflection, m; `None` without tyres.
+    rim_strike_m: Option<[f64; 2]>,
+    pulls: [Intervals; 2],
+    strikes: [Intervals; 2],
 }
 
-/// Intervals in which a tyre force of the linear model is below zero, front then rear
-/// (none for the paper's rigid wheel); `worst` is the lowest force, N.
-pub fn tyre_pulls(r: &LinearResponse) -> Vec<TyreInterval> {
-    AxleId::BOTH
-        .into_iter()
-        .flat_map(|a| intervals(r, a, r.tyre_force_n(a), |f| f < 0.0, true))
-        .collect()
+impl TyreWatch {
+    /// The watch for `v`'s tyres.
+    pub fn new(v: &Vehicle) -> TyreWatch {
+        let strike = |a: AxleId| v.axle(a).tyre.map(|t| t.max_deflection_m);
+        let rim_strike_m = match (strike(AxleId::Front), strike(AxleId::Rear)) {
+            (Some(f), Some(r)) => Some([f, r]),
+            _ => None,
+        };
+        TyreWatch {
+            rim_strike_m,
+            pulls: Default::default(),
+            strikes: Default::default(),
+        }
+    }
+
+    /// Takes a sample.
+    pub fn push(&mut self, s: &LinearSample) {
+        let Some(rim) = self.rim_strike_m else {
+            return;
+        };
+        for (w, wheel) in s.wheels.iter().enumerate() {
+            let (f, d) = (wheel.tyre_force_n, wheel.tyre_deflection_m);
+            self.pulls[w].push(s.t_s, f, f < 0.0, f64::min);
+            self.strikes[w].push(s.t_s, d, d > rim[w], f64::max);
+        }
+    }
+
+    /// Intervals of a tyre force below zero, front then rear; `worst` is the lowest force, N.
+    pub fn pulls(&self) -> Vec<TyreInterval> {
+        intervals(&self.pulls, true)
+    }
+
+    /// Intervals of a tyre deflection beyond the rim strike, front then rear; `worst` is the
+    /// largest deflection, m.
+    pub fn rim_strikes(&self) -> Vec<TyreInterval> {
+        intervals(&self.strikes, false)
+    }
 }
 
-/// Intervals in which a tyre deflection of the linear model is beyond the axle's rim-strike
-/// deflection, front then rear; `worst` is the largest deflection, m.
-pub fn rim_strikes(r: &LinearResponse, v: &Vehicle) -> Vec<TyreInterval> {
+fn intervals(of: &[Intervals; 2], pull: bool) -> Vec<TyreInterval> {
     AxleId::BOTH
         .into_iter()
         .flat_map(|a| {
-            let max = v.axle(a).tyre.map_or(f64::INFINITY, |t| t.max_deflection_m);
-            intervals(r, a, r.tyre_deflection_m(a), |d| d > max, false)
+            of[a as usize]
+                .finish()
+                .into_iter()
+                .map(move |(start_s, end_s, worst)| TyreInterval {
+                    wheel: a.name(),
+                    start_s,
+                    end_s,
+                    min_force_n: pull.then_some(worst),
+                    max_deflection_m: (!pull).then_some(worst),
+                })
         })
         .collect()
 }
@@ -111,27 +129,12 @@ pub fn reasons(pulls: &[TyreInterval], strikes: &[TyreInterval], v: &Vehicle) ->
     pull.chain(strike).collect()
 }
 
-/// The smallest force of an axle's tyre on the road over the response, N: the tyre force of
-/// a car with tyres; for the paper's rigid wheel, the static load plus the suspension's
-/// dynamic force, which the massless wheel hands to the road.
+/// The smallest force of an axle's tyre on the road over the response, N
+/// ([`ResponseSummary::min_tyre_force_n`]).
 pub fn min_tyre_force_n(r: &LinearResponse, v: &Vehicle, axle: AxleId) -> f64 {
-    let min = |x: &[f64]| x.iter().fold(f64::INFINITY, |m, v| m.min(*v));
-    if r.has_tyres() {
-        min(r.tyre_force_n(axle))
-    } else {
-        let dynamic = match axle {
-            AxleId::Front => &r.front_force_n,
-            AxleId::Rear => &r.rear_force_n,
-        };
-        v.static_load_n(axle) + min(dynamic)
+    let mut summary = ResponseSummary::new(v);
+    for k in 0..r.len() {
+        summary.push(&r.sample(k));
     }
-}
-
-/// The largest tyre deflection of an axle over the response, m; `None` for a rigid wheel.
-pub fn max_tyre_deflection_m(r: &LinearResponse, axle: AxleId) -> Option<f64> {
-    r.has_tyres().then(|| {
-        r.tyre_deflection_m(axle)
-            .iter()
-            .fold(f64::NEG_INFINITY, |m, v| m.max(*v))
-    })
+    summary.min_tyre_force_n(axle)
 }
