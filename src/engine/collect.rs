@@ -1,7 +1,7 @@
 //! The collector: samples into an [`EngineRun`]'s columns, contact-free stretches into
 //! [`LiftOff`] intervals.
 
-use super::{ground, EngineRun, LiftOff, Sample, WheelSample, WheelSeries};
+use super::{ground, EngineRun, LiftOff, Sample, WheelSample};
 use crate::road::Road;
 use crate::scene::Scene;
 use crate::vehicle::AxleId;
@@ -11,9 +11,9 @@ use crate::vehicle::AxleId;
 pub enum Columns {
     /// Every column (for CSV and comparison).
     All,
-    /// Only what the summary needs: t, heave, pitch, forward speed and the wheel rises
-    /// (6 of 18 columns). The other columns are left empty; lift-off is still complete. For
-    /// long runs whose samples stream to an observer (a recording) instead.
+    /// No column: the summary's peaks, settling and extremes ([`super::RunExtremes`]) and
+    /// the lift-off are kept as the run goes, so memory does not grow with its length. For
+    /// runs whose samples stream to an observer (a CSV, a recording) instead.
     Summary,
 }
 
@@ -74,39 +74,9 @@ impl Collector {
     /// An empty collector for a run of `steps` steps on `road`.
     pub(super) fn new(steps: usize, road: Road, scene: &Scene, columns: Columns) -> Collector {
         let all = columns == Columns::All;
-        let col = || Vec::with_capacity(steps + 1);
-        let opt = || Vec::with_capacity(if all { steps + 1 } else { 0 });
         let tyres = scene.vehicle.has_tyres();
-        let tyred = || Vec::with_capacity(if all && tyres { steps + 1 } else { 0 });
-        let wheel = || WheelSeries {
-            x_m: opt(),
-            rise_m: col(),
-            deflection_m: opt(),
-            force_n: opt(),
-            contact: opt(),
-            normal_force_n: opt(),
-            hub_rise_m: tyred(),
-            tyre_deflection_m: tyred(),
-            tyre_force_n: tyred(),
-        };
         Collector {
-            run: EngineRun {
-                t_s: col(),
-                heave_m: col(),
-                pitch_rad: col(),
-                heave_velocity_m_s: opt(),
-                pitch_velocity_rad_s: opt(),
-                wheels: [wheel(), wheel()],
-                forward_speed_m_s: col(),
-                lift_off: Vec::new(),
-                tyres,
-                min_tyre_force_n: [f64::NAN; 2],
-                max_tyre_deflection_m: tyres.then_some([f64::NAN; 2]),
-                steps: 0,
-                step_cost_us: 0.0,
-                climbed: None,
-                rear_input_start_s: 0.0,
-            },
+            run: EngineRun::with_capacity(tyres, if all { steps + 1 } else { 0 }),
             road,
             radius_m: [
                 scene.vehicle.front.wheel_radius_m,
@@ -122,40 +92,18 @@ impl Collector {
     /// Appends a sample to the columns and follows each wheel's contact.
     pub(super) fn push(&mut self, s: &Sample) {
         let r = &mut self.run;
-        r.t_s.push(s.t_s);
-        r.heave_m.push(s.heave_m);
-        r.pitch_rad.push(s.pitch_rad);
-        r.forward_speed_m_s.push(s.forward_speed_m_s);
+        r.extremes.push(s);
         if self.all {
-            r.heave_velocity_m_s.push(s.heave_velocity_m_s);
-            r.pitch_velocity_rad_s.push(s.pitch_velocity_rad_s);
+            r.push_columns(s);
         }
-        for (i, axle) in AxleId::BOTH.into_iter().enumerate() {
-            self.keep_wheel(i, &s.wheels[i]);
-            self.follow_contact(axle, s.t_s, &s.wheels[i]);
-        }
-    }
-
-    /// Appends wheel `i`'s values to its columns and running extremes.
-    fn keep_wheel(&mut self, i: usize, w: &WheelSample) {
-        let r = &mut self.run;
-        let c = &mut r.wheels[i];
-        c.rise_m.push(w.rise_m);
-        if self.all {
-            c.x_m.push(w.x_m);
-            c.deflection_m.push(w.deflection_m);
-            c.force_n.push(w.force_n);
-            c.contact.push(if w.in_contact { 1.0 } else { 0.0 });
-            c.normal_force_n.push(w.normal_force_n);
-            if r.tyres {
-                c.hub_rise_m.push(w.hub_rise_m);
-                c.tyre_deflection_m.push(w.tyre_deflection_m);
-                c.tyre_force_n.push(w.tyre_force_n);
+        for (i, w) in s.wheels.iter().enumerate() {
+            r.min_tyre_force_n[i] = min_of(r.min_tyre_force_n[i], w.normal_force_n);
+            if let Some(d) = r.max_tyre_deflection_m.as_mut() {
+                d[i] = -min_of(-d[i], -w.tyre_deflection_m);
             }
         }
-        r.min_tyre_force_n[i] = min_of(r.min_tyre_force_n[i], w.normal_force_n);
-        if let Some(d) = r.max_tyre_deflection_m.as_mut() {
-            d[i] = -min_of(-d[i], -w.tyre_deflection_m);
+        for (axle, w) in AxleId::BOTH.into_iter().zip(&s.wheels) {
+            self.follow_contact(axle, s.t_s, w);
         }
     }
 

@@ -49,7 +49,7 @@ mod world;
 pub use collect::{Columns, LIFT_OFF_MERGE_STEPS, LIFT_OFF_MIN_GAP_M};
 pub use divergence::{DIVERGENCE_DISTANCE_M, FLIP_PITCH_RAD, SINK_FRACTION};
 pub use origin::REBASE_AT_M;
-pub use sample::{EngineRun, LiftOff, Sample, WheelSample, WheelSeries};
+pub use sample::{EngineRun, LiftOff, RunExtremes, Sample, WheelSample, WheelSeries};
 pub use suspension::motor_damping;
 pub use world::{share_a_world, Simulation, MAX_CARS_PER_WORLD};
 

@@ -3,7 +3,7 @@
 //! ([`LiftOff`]).
 
 use crate::output::Table;
-use crate::series::{peak_signed, settle_time_s};
+use crate::series::running::BodyTrace;
 use crate::vehicle::AxleId;
 
 /// One wheel's state at a sample. The "wheel" is the body that rolls on the road: the
@@ -194,6 +194,40 @@ pub struct EngineRun {
     /// [`Scene::rear_input_onset_s`](crate::scene::Scene::rear_input_onset_s) so both models
     /// measure settling from the same moment.
     pub rear_input_start_s: f64,
+    /// Peaks, settling and extremes over every sample, kept whatever columns are kept.
+    pub extremes: RunExtremes,
+}
+
+/// A run's peaks, settling and extremes, kept sample by sample.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunExtremes {
+    /// Peaks and settling of heave (m) and pitch (rad).
+    pub body: BodyTrace,
+    /// Lowest chassis forward speed, m/s (+∞ before any sample).
+    pub min_forward_speed_m_s: f64,
+    /// Largest |wheel-centre rise| of each wheel, front and rear, m.
+    pub peak_rise_m: [f64; 2],
+}
+
+impl Default for RunExtremes {
+    fn default() -> Self {
+        RunExtremes {
+            body: BodyTrace::default(),
+            min_forward_speed_m_s: f64::INFINITY,
+            peak_rise_m: [0.0; 2],
+        }
+    }
+}
+
+impl RunExtremes {
+    /// Takes a sample.
+    pub fn push(&mut self, s: &Sample) {
+        self.body.push(s.t_s, s.heave_m, s.pitch_rad);
+        self.min_forward_speed_m_s = self.min_forward_speed_m_s.min(s.forward_speed_m_s);
+        for (peak, w) in self.peak_rise_m.iter_mut().zip(&s.wheels) {
+            *peak = peak.max(w.rise_m.abs());
+        }
+    }
 }
 
 impl EngineRun {
@@ -204,31 +238,111 @@ impl EngineRun {
 
     /// The heave of largest magnitude, signed, m (as the linear model reports it).
     pub fn peak_heave_m(&self) -> f64 {
-        peak_signed(&self.heave_m)
+        self.extremes.body.heave.peak().value
     }
 
     /// The pitch of largest magnitude, signed, rad.
     pub fn peak_pitch_rad(&self) -> f64 {
-        peak_signed(&self.pitch_rad)
+        self.extremes.body.pitch.peak().value
     }
 
-    /// Settling time after the rear wheel's input, s ([`settle_time_s`]); `None` if the run
+    /// Settling time after the rear wheel's input, s ([`crate::series::settle_time_s`]); `None` if the run
     /// ends unsettled.
     pub fn settle_time_s(&self) -> Option<f64> {
-        settle_time_s(
-            &self.t_s,
-            &self.heave_m,
-            &self.pitch_rad,
-            self.rear_input_start_s,
-        )
+        self.extremes.body.settle_time_s(self.rear_input_start_s)
     }
 
     /// Lowest forward speed, km/h.
     pub fn min_speed_kmh(&self) -> f64 {
-        self.forward_speed_m_s
-            .iter()
-            .fold(f64::INFINITY, |m, v| m.min(*v))
-            * 3.6
+        self.extremes.min_forward_speed_m_s * 3.6
+    }
+
+    /// A run with no sample yet, its columns with room for `samples` (the tyre columns with
+    /// `tyres`).
+    pub fn with_capacity(tyres: bool, samples: usize) -> EngineRun {
+        let col = || Vec::with_capacity(samples);
+        let tyred = || Vec::with_capacity(if tyres { samples } else { 0 });
+        let wheel = || WheelSeries {
+            x_m: col(),
+            rise_m: col(),
+            deflection_m: col(),
+            force_n: col(),
+            contact: col(),
+            normal_force_n: col(),
+            hub_rise_m: tyred(),
+            tyre_deflection_m: tyred(),
+            tyre_force_n: tyred(),
+        };
+        EngineRun {
+            t_s: col(),
+            heave_m: col(),
+            pitch_rad: col(),
+            heave_velocity_m_s: col(),
+            pitch_velocity_rad_s: col(),
+            wheels: [wheel(), wheel()],
+            forward_speed_m_s: col(),
+            lift_off: Vec::new(),
+            tyres,
+            min_tyre_force_n: [f64::NAN; 2],
+            max_tyre_deflection_m: tyres.then_some([f64::NAN; 2]),
+            steps: 0,
+            step_cost_us: 0.0,
+            climbed: None,
+            rear_input_start_s: 0.0,
+            extremes: RunExtremes::default(),
+        }
+    }
+
+    /// Appends a sample to every column (the tyre columns of a car with tyres).
+    pub fn push_columns(&mut self, s: &Sample) {
+        self.t_s.push(s.t_s);
+        self.heave_m.push(s.heave_m);
+        self.pitch_rad.push(s.pitch_rad);
+        self.forward_speed_m_s.push(s.forward_speed_m_s);
+        self.heave_velocity_m_s.push(s.heave_velocity_m_s);
+        self.pitch_velocity_rad_s.push(s.pitch_velocity_rad_s);
+        for (c, w) in self.wheels.iter_mut().zip(&s.wheels) {
+            c.rise_m.push(w.rise_m);
+            c.x_m.push(w.x_m);
+            c.deflection_m.push(w.deflection_m);
+            c.force_n.push(w.force_n);
+            c.contact.push(if w.in_contact { 1.0 } else { 0.0 });
+            c.normal_force_n.push(w.normal_force_n);
+            if self.tyres {
+                c.hub_rise_m.push(w.hub_rise_m);
+                c.tyre_deflection_m.push(w.tyre_deflection_m);
+                c.tyre_force_n.push(w.tyre_force_n);
+            }
+        }
+    }
+
+    /// Empties every column, keeping its memory (for a CSV written a block of rows at a time).
+    pub fn clear_columns(&mut self) {
+        for c in [
+            &mut self.t_s,
+            &mut self.heave_m,
+            &mut self.pitch_rad,
+            &mut self.forward_speed_m_s,
+            &mut self.heave_velocity_m_s,
+            &mut self.pitch_velocity_rad_s,
+        ] {
+            c.clear();
+        }
+        for w in &mut self.wheels {
+            for c in [
+                &mut w.x_m,
+                &mut w.rise_m,
+                &mut w.deflection_m,
+                &mut w.force_n,
+                &mut w.contact,
+                &mut w.normal_force_n,
+                &mut w.hub_rise_m,
+                &mut w.tyre_deflection_m,
+                &mut w.tyre_force_n,
+            ] {
+                c.clear();
+            }
+        }
     }
 
     /// The run as a table with units in the column names, for CSV.
