@@ -1,9 +1,9 @@
 //! The comparison's metrics and the validity verdict.
 
-use crate::engine::{EngineRun, LiftOff};
-use crate::linear::response::LinearResponse;
-use crate::linear::validity::{self, TyreInterval};
-use crate::series::{argmax_abs, nrmse_with_floor, peak_signed, settle_time_s};
+use crate::engine::LiftOff;
+use crate::linear::response::LinearSample;
+use crate::linear::validity::{self, TyreInterval, TyreWatch};
+use crate::series::running::{BodyTrace, Nrmse};
 use crate::vehicle::Vehicle;
 
 use serde::Serialize;
@@ -43,13 +43,14 @@ pub struct ModelSummary {
 }
 
 impl ModelSummary {
-    fn new(t_s: &[f64], heave_m: &[f64], pitch_rad: &[f64], from_s: f64) -> ModelSummary {
+    fn of(trace: &BodyTrace, from_s: f64) -> ModelSummary {
+        let (heave, pitch) = (trace.heave.peak(), trace.pitch.peak());
         ModelSummary {
-            peak_heave_m: peak_signed(heave_m),
-            peak_pitch_rad: peak_signed(pitch_rad),
-            peak_heave_time_s: t_s[argmax_abs(heave_m)],
-            peak_pitch_time_s: t_s[argmax_abs(pitch_rad)],
-            settle_time_s: settle_time_s(t_s, heave_m, pitch_rad, from_s),
+            peak_heave_m: heave.value,
+            peak_pitch_rad: pitch.value,
+            peak_heave_time_s: heave.t_s,
+            peak_pitch_time_s: pitch.t_s,
+            settle_time_s: trace.settle_time_s(from_s),
         }
     }
 }
@@ -134,9 +135,9 @@ struct TyreWarnings {
 }
 
 impl TyreWarnings {
-    fn of(linear: &LinearResponse, v: &Vehicle) -> TyreWarnings {
-        let pulls = validity::tyre_pulls(linear);
-        let rim_strikes = validity::rim_strikes(linear, v);
+    fn of(watch: &TyreWatch, v: &Vehicle) -> TyreWarnings {
+        let pulls = watch.pulls();
+        let rim_strikes = watch.rim_strikes();
         let reasons = validity::reasons(&pulls, &rim_strikes, v);
         TyreWarnings {
             pulls,
@@ -153,16 +154,6 @@ pub const NRMSE_MIN_HEAVE_RANGE_M: f64 = 5e-3;
 
 /// Smallest pitch range an NRMSE divides by, rad: 5 mrad (0.29°), as for heave.
 pub const NRMSE_MIN_PITCH_RANGE_RAD: f64 = 5e-3;
-
-/// The heave NRMSE of `x` against `reference` ([`NRMSE_MIN_HEAVE_RANGE_M`]).
-fn heave_nrmse(x: &[f64], reference: &[f64]) -> f64 {
-    nrmse_with_floor(x, reference, NRMSE_MIN_HEAVE_RANGE_M)
-}
-
-/// The pitch NRMSE of `x` against `reference` ([`NRMSE_MIN_PITCH_RANGE_RAD`]).
-fn pitch_nrmse(x: &[f64], reference: &[f64]) -> f64 {
-    nrmse_with_floor(x, reference, NRMSE_MIN_PITCH_RANGE_RAD)
-}
 
 /// Why the linear model is not valid, in words: the engine's lift-off, the model's own tyre
 /// warnings, the NRMSE and the small-angle limit.
@@ -209,59 +200,96 @@ fn reasons(
     reasons
 }
 
-pub(super) fn metrics(
+/// The metrics of a comparison, kept sample by sample: each model's peaks and settling, the
+/// NRMSE sums, the largest pitch and the linear model's tyre warnings.
+pub(super) struct Meter {
     from_s: f64,
-    vehicle: &Vehicle,
-    engine: &EngineRun,
-    linear: &LinearResponse,
-    measured: &LinearResponse,
-    options: &CompareOptions,
-) -> Metrics {
-    let t = &engine.t_s;
-    let e = ModelSummary::new(t, &engine.heave_m, &engine.pitch_rad, from_s);
-    let l = ModelSummary::new(&linear.t_s, &linear.heave_m, &linear.pitch_rad, from_s);
-    let m = ModelSummary::new(
-        &measured.t_s,
-        &measured.heave_m,
-        &measured.pitch_rad,
-        from_s,
-    );
-    let nrmse_heave = heave_nrmse(&engine.heave_m, &linear.heave_m);
-    let nrmse_pitch = pitch_nrmse(&engine.pitch_rad, &linear.pitch_rad);
-    let max_pitch_rad = engine.pitch_rad.iter().fold(0.0f64, |a, p| a.max(p.abs()));
-    let small_angle_error = if max_pitch_rad > 0.0 {
-        1.0 - max_pitch_rad.sin() / max_pitch_rad
-    } else {
-        0.0
-    };
-    let lift_off: Vec<LiftOffJson> = engine.lift_off.iter().map(LiftOffJson::from).collect();
-    let tyres = TyreWarnings::of(linear, vehicle);
-    let reasons = reasons(
-        &lift_off,
-        &tyres,
-        [nrmse_heave, nrmse_pitch],
-        max_pitch_rad,
-        options,
-    );
-    Metrics {
-        nrmse_heave,
-        nrmse_pitch,
-        nrmse_heave_measured: heave_nrmse(&engine.heave_m, &measured.heave_m),
-        nrmse_pitch_measured: pitch_nrmse(&engine.pitch_rad, &measured.pitch_rad),
-        peak_heave_error_m: e.peak_heave_m.abs() - l.peak_heave_m.abs(),
-        peak_pitch_error_rad: e.peak_pitch_rad.abs() - l.peak_pitch_rad.abs(),
-        engine: e,
-        linear: l,
-        linear_measured: m,
-        // A fold from +0.0: an empty f64 `sum()` is −0.0, which JSON would print as such.
-        lift_off_duration_s: lift_off.iter().fold(0.0, |a, l| a + (l.end_s - l.start_s)),
-        max_lift_off_gap_m: lift_off.iter().fold(0.0, |a, l| a.max(l.max_gap_m)),
-        lift_off,
-        max_pitch_deg: max_pitch_rad.to_degrees(),
-        small_angle_error,
-        linear_tyre_pulls: tyres.pulls,
-        linear_rim_strikes: tyres.rim_strikes,
-        linear_valid: reasons.is_empty(),
-        reasons,
+    engine: BodyTrace,
+    linear: BodyTrace,
+    measured: BodyTrace,
+    /// Heave and pitch, against the envelope prediction then the measured-path one.
+    nrmse: [Nrmse; 4],
+    max_pitch_rad: f64,
+    tyres: TyreWatch,
+}
+
+impl Meter {
+    /// The meter of a scene of `vehicle` whose rear input begins at `from_s`.
+    pub(super) fn new(vehicle: &Vehicle, from_s: f64) -> Meter {
+        Meter {
+            from_s,
+            engine: BodyTrace::default(),
+            linear: BodyTrace::default(),
+            measured: BodyTrace::default(),
+            nrmse: [Nrmse::default(); 4],
+            max_pitch_rad: 0.0,
+            tyres: TyreWatch::new(vehicle),
+        }
+    }
+
+    /// Takes one aligned sample: the engine's (t, heave m, pitch rad), the envelope
+    /// prediction, and the measured-path prediction's heave and pitch.
+    pub(super) fn push(&mut self, engine: [f64; 3], linear: &LinearSample, measured: [f64; 2]) {
+        let [t, heave, pitch] = engine;
+        self.engine.push(t, heave, pitch);
+        self.linear.push(linear.t_s, linear.heave_m, linear.pitch_rad);
+        self.measured.push(t, measured[0], measured[1]);
+        self.nrmse[0].push(heave, linear.heave_m);
+        self.nrmse[1].push(pitch, linear.pitch_rad);
+        self.nrmse[2].push(heave, measured[0]);
+        self.nrmse[3].push(pitch, measured[1]);
+        self.max_pitch_rad = self.max_pitch_rad.max(pitch.abs());
+        self.tyres.push(linear);
+    }
+
+    /// The metrics and verdict, with the engine's lift-off.
+    pub(super) fn finish(
+        &self,
+        vehicle: &Vehicle,
+        lift_off: &[LiftOff],
+        options: &CompareOptions,
+    ) -> Metrics {
+        let e = ModelSummary::of(&self.engine, self.from_s);
+        let l = ModelSummary::of(&self.linear, self.from_s);
+        let m = ModelSummary::of(&self.measured, self.from_s);
+        let heave = |n: &Nrmse| n.value(NRMSE_MIN_HEAVE_RANGE_M);
+        let pitch = |n: &Nrmse| n.value(NRMSE_MIN_PITCH_RANGE_RAD);
+        let (nrmse_heave, nrmse_pitch) = (heave(&self.nrmse[0]), pitch(&self.nrmse[1]));
+        let max_pitch_rad = self.max_pitch_rad;
+        let small_angle_error = if max_pitch_rad > 0.0 {
+            1.0 - max_pitch_rad.sin() / max_pitch_rad
+        } else {
+            0.0
+        };
+        let lift_off: Vec<LiftOffJson> = lift_off.iter().map(LiftOffJson::from).collect();
+        let tyres = TyreWarnings::of(&self.tyres, vehicle);
+        let reasons = reasons(
+            &lift_off,
+            &tyres,
+            [nrmse_heave, nrmse_pitch],
+            max_pitch_rad,
+            options,
+        );
+        Metrics {
+            nrmse_heave,
+            nrmse_pitch,
+            nrmse_heave_measured: heave(&self.nrmse[2]),
+            nrmse_pitch_measured: pitch(&self.nrmse[3]),
+            peak_heave_error_m: e.peak_heave_m.abs() - l.peak_heave_m.abs(),
+            peak_pitch_error_rad: e.peak_pitch_rad.abs() - l.peak_pitch_rad.abs(),
+            engine: e,
+            linear: l,
+            linear_measured: m,
+            // A fold from +0.0: an empty f64 `sum()` is −0.0, which JSON would print as such.
+            lift_off_duration_s: lift_off.iter().fold(0.0, |a, l| a + (l.end_s - l.start_s)),
+            max_lift_off_gap_m: lift_off.iter().fold(0.0, |a, l| a.max(l.max_gap_m)),
+            lift_off,
+            max_pitch_deg: max_pitch_rad.to_degrees(),
+            small_angle_error,
+            linear_tyre_pulls: tyres.pulls,
+            linear_rim_strikes: tyres.rim_strikes,
+            linear_valid: reasons.is_empty(),
+            reasons,
+        }
     }
 }

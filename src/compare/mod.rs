@@ -30,8 +30,13 @@ pub use metrics::{
     NRMSE_MIN_PITCH_RANGE_RAD,
 };
 
-use crate::engine::{self, EngineError, EngineRun};
-use crate::linear::response::{road_inputs, simulate, LinearResponse, ResponseError, WheelInputs};
+use crate::engine::{self, EngineError, EngineRun, Sample};
+use crate::linear::inputs::RoadSampler;
+use crate::linear::response::{
+    road_inputs, simulate, InputSample, LinearResponse, LinearSample, LinearStepper,
+    ResponseError, WheelInputs,
+};
+use metrics::Meter;
 use crate::output::Table;
 use crate::scene::Scene;
 use crate::series::active_intervals;
@@ -76,12 +81,12 @@ pub struct Comparison {
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn compare(scene: &Scene, options: &CompareOptions) -> Result<Comparison, CompareError> {
-    let engine = engine::run(scene)?;
-    compare_run(scene, engine, options)
+    compare_kept(scene, options, &mut |_| {})
 }
 
 /// Compares a finished engine run of `scene` with the linear model (for callers that ran
-/// the engine themselves, such as a recording observer).
+/// the engine themselves, such as a shared world of a sweep). The run must keep every column
+/// ([`engine::Columns::All`]).
 pub fn compare_run(
     scene: &Scene,
     engine: EngineRun,
@@ -89,22 +94,25 @@ pub fn compare_run(
 ) -> Result<Comparison, CompareError> {
     let dt = scene.run.timestep_s;
     let envelope_inputs = road_inputs(scene)?;
-    let linear = simulate(&scene.vehicle, &envelope_inputs, &scene.initial, dt)?;
     let measured = WheelInputs::from_heights(
         dt,
         engine.wheel(AxleId::Front).rise_m.clone(),
         engine.wheel(AxleId::Rear).rise_m.clone(),
     );
     let linear_measured = simulate(&scene.vehicle, &measured, &scene.initial, dt)?;
-    let from_s = engine.rear_input_start_s;
-    let metrics = metrics::metrics(
-        from_s,
-        &scene.vehicle,
-        &engine,
-        &linear,
-        &linear_measured,
-        options,
-    );
+    let mut stepper = LinearStepper::new(&scene.vehicle, dt, &scene.initial).map_err(ResponseError::from)?;
+    let tyres = stepper.has_tyres();
+    let mut linear = LinearResponse::default();
+    let mut meter = Meter::new(&scene.vehicle, engine.rear_input_start_s);
+    let n = engine.t_s.len().min(envelope_inputs.len());
+    for k in 0..n {
+        let l = stepper.step(&envelope_inputs.sample(k));
+        let body = [engine.t_s[k], engine.heave_m[k], engine.pitch_rad[k]];
+        let m = [linear_measured.heave_m[k], linear_measured.pitch_rad[k]];
+        meter.push(body, &l, m);
+        linear.push(&l, tyres);
+    }
+    let metrics = meter.finish(&scene.vehicle, &engine.lift_off, options);
     Ok(Comparison {
         engine,
         envelope_inputs,
@@ -112,6 +120,162 @@ pub fn compare_run(
         linear_measured,
         metrics,
     })
+}
+
+/// One aligned sample of a streamed comparison ([`compare_streamed`]).
+#[derive(Debug, Clone, Copy)]
+pub struct AlignedSample<'a> {
+    /// The engine's sample.
+    pub engine: &'a Sample,
+    /// The linear model driven by the road's envelope, and its input.
+    pub linear: &'a LinearSample,
+    /// The linear model driven by the engine's wheel-centre paths: heave (m) and pitch (rad)
+    /// (its other outputs need the paths' rates, which a stream has not yet seen).
+    pub measured: [f64; 2],
+}
+
+impl AlignedSample<'_> {
+    /// The names of [`AlignedSample::row`]'s values, with units: the columns of
+    /// `halfcar compare --csv`.
+    pub const COLUMNS: [&'static str; 13] = [
+        "t_s",
+        "engine_heave_m",
+        "linear_heave_m",
+        "linear_measured_heave_m",
+        "engine_pitch_rad",
+        "linear_pitch_rad",
+        "linear_measured_pitch_rad",
+        "front_envelope_m",
+        "rear_envelope_m",
+        "front_rise_m",
+        "front_contact",
+        "rear_rise_m",
+        "rear_contact",
+    ];
+
+    /// The sample's values in [`AlignedSample::COLUMNS`] order.
+    pub fn row(&self) -> [f64; 13] {
+        let (e, l) = (self.engine, self.linear);
+        let contact = |w: usize| if e.wheels[w].in_contact { 1.0 } else { 0.0 };
+        [
+            e.t_s,
+            e.heave_m,
+            l.heave_m,
+            self.measured[0],
+            e.pitch_rad,
+            l.pitch_rad,
+            self.measured[1],
+            l.input.height_m[0],
+            l.input.height_m[1],
+            e.wheels[0].rise_m,
+            contact(0),
+            e.wheels[1].rise_m,
+            contact(1),
+        ]
+    }
+}
+
+/// What a streamed comparison keeps: the metrics, the engine's totals, no series.
+#[derive(Debug, Clone)]
+pub struct StreamedComparison {
+    /// The engine run's totals and extremes; its columns are empty
+    /// ([`engine::Columns::Summary`]).
+    pub engine: EngineRun,
+    /// Metrics and verdict.
+    pub metrics: Metrics,
+}
+
+/// Runs both models on `scene` side by side, handing each aligned sample to `observer` as it
+/// is made (t = 0 first) and keeping only running metrics: memory does not grow with the
+/// run. The metrics are those [`compare`] gives, to the bit.
+pub fn compare_streamed(
+    scene: &Scene,
+    options: &CompareOptions,
+    observer: &mut impl FnMut(&AlignedSample),
+) -> Result<StreamedComparison, CompareError> {
+    let (engine, metrics, _) = side_by_side(scene, options, false, observer)?;
+    Ok(StreamedComparison { engine, metrics })
+}
+
+/// [`compare_streamed`], keeping every series as well: the [`Comparison`] that [`compare`]
+/// gives, the observer having seen each sample as it was made.
+pub fn compare_kept(
+    scene: &Scene,
+    options: &CompareOptions,
+    observer: &mut impl FnMut(&AlignedSample),
+) -> Result<Comparison, CompareError> {
+    let (engine, metrics, kept) = side_by_side(scene, options, true, observer)?;
+    let (linear, envelope_inputs) = kept.unwrap_or_default();
+    let measured = WheelInputs::from_heights(
+        scene.run.timestep_s,
+        engine.wheel(AxleId::Front).rise_m.clone(),
+        engine.wheel(AxleId::Rear).rise_m.clone(),
+    );
+    let linear_measured = simulate(
+        &scene.vehicle,
+        &measured,
+        &scene.initial,
+        scene.run.timestep_s,
+    )?;
+    Ok(Comparison {
+        engine,
+        envelope_inputs,
+        linear,
+        linear_measured,
+        metrics,
+    })
+}
+
+/// The envelope prediction and its inputs, kept whole.
+type Kept = (LinearResponse, WheelInputs);
+
+/// Steps the engine and both linear predictions together, metering every sample; with `keep`
+/// the engine's columns, the envelope prediction and its inputs are kept too.
+fn side_by_side(
+    scene: &Scene,
+    options: &CompareOptions,
+    keep: bool,
+    observer: &mut impl FnMut(&AlignedSample),
+) -> Result<(EngineRun, Metrics, Option<Kept>), CompareError> {
+    let dt = scene.run.timestep_s;
+    let road = RoadSampler::new(scene)?;
+    let mut linear =
+        LinearStepper::new(&scene.vehicle, dt, &scene.initial).map_err(ResponseError::from)?;
+    let mut measured = linear.clone();
+    let tyres = linear.has_tyres();
+    let onset_s = scene.rear_input_onset_s().map_err(EngineError::from)?;
+    let mut meter = Meter::new(&scene.vehicle, onset_s);
+    let mut kept = keep.then(Kept::default);
+    let columns = if keep {
+        engine::Columns::All
+    } else {
+        engine::Columns::Summary
+    };
+    let mut k = 0;
+    let engine = engine::run_observed_keeping(scene, columns, &mut |s| {
+        let u = road.at(k);
+        k += 1;
+        let l = linear.step(&u);
+        let paths = InputSample {
+            t_s: s.t_s,
+            height_m: [s.wheels[0].rise_m, s.wheels[1].rise_m],
+            rate_m_s: [0.0; 2],
+        };
+        let m = measured.step(&paths);
+        let aligned = AlignedSample {
+            engine: s,
+            linear: &l,
+            measured: [m.heave_m, m.pitch_rad],
+        };
+        meter.push([s.t_s, s.heave_m, s.pitch_rad], &l, aligned.measured);
+        if let Some((response, inputs)) = kept.as_mut() {
+            response.push(&l, tyres);
+            inputs.push(&u);
+        }
+        observer(&aligned);
+    })?;
+    let metrics = meter.finish(&scene.vehicle, &engine.lift_off, options);
+    Ok((engine, metrics, kept))
 }
 
 impl Comparison {
@@ -124,29 +288,29 @@ impl Comparison {
         ]
     }
 
-    /// The aligned series as a table (units in the names), for CSV.
+    /// The aligned series as a table ([`AlignedSample::COLUMNS`]), for CSV.
     pub fn to_table(&self) -> Table {
         let e = &self.engine;
+        let (l, m, i) = (&self.linear, &self.linear_measured, &self.envelope_inputs);
+        let (f, r) = (e.wheel(AxleId::Front), e.wheel(AxleId::Rear));
+        let columns = [
+            &e.t_s,
+            &e.heave_m,
+            &l.heave_m,
+            &m.heave_m,
+            &e.pitch_rad,
+            &l.pitch_rad,
+            &m.pitch_rad,
+            &i.front_m,
+            &i.rear_m,
+            &f.rise_m,
+            &f.contact,
+            &r.rise_m,
+            &r.contact,
+        ];
         let mut t = Table::default();
-        t.push("t_s", e.t_s.clone());
-        t.push("engine_heave_m", e.heave_m.clone());
-        t.push("linear_heave_m", self.linear.heave_m.clone());
-        t.push(
-            "linear_measured_heave_m",
-            self.linear_measured.heave_m.clone(),
-        );
-        t.push("engine_pitch_rad", e.pitch_rad.clone());
-        t.push("linear_pitch_rad", self.linear.pitch_rad.clone());
-        t.push(
-            "linear_measured_pitch_rad",
-            self.linear_measured.pitch_rad.clone(),
-        );
-        t.push("front_envelope_m", self.envelope_inputs.front_m.clone());
-        t.push("rear_envelope_m", self.envelope_inputs.rear_m.clone());
-        for axle in AxleId::BOTH {
-            let w = e.wheel(axle);
-            t.push(format!("{}_rise_m", axle.name()), w.rise_m.clone());
-            t.push(format!("{}_contact", axle.name()), w.contact.clone());
+        for (name, column) in AlignedSample::COLUMNS.into_iter().zip(columns) {
+            t.push(name, column.clone());
         }
         t
     }
