@@ -2,10 +2,10 @@
 
 use super::UsageError;
 use anyhow::{Context, Result};
-use halfcar::compare::{compare, compare_run, CompareOptions, Comparison};
+use halfcar::compare::{compare_kept, compare_streamed, AlignedSample, CompareOptions, Metrics};
 use halfcar::compare::{linear_input_name, CompareFigure};
-use halfcar::engine;
-use halfcar::linear::response::respond;
+use halfcar::engine::EngineRun;
+use halfcar::output::CsvStream;
 use halfcar::plot;
 use halfcar::record::{LinearPoint, RecordFile, RecordOptions};
 use halfcar::scene::SceneDocument;
@@ -92,33 +92,60 @@ pub fn run(args: Args) -> Result<()> {
     }
     let doc = SceneDocument::load(&args.scene)?;
     let scene = doc.scene();
-    let c = match &args.record {
-        None => compare(scene, &options)?,
+    let mut rec = match &args.record {
         Some(path) => {
             let record_options = RecordOptions {
                 rate_hz: args.record_hz,
                 scene_text: Some(doc.toml_text()),
                 command: "compare".into(),
             };
-            let linear = respond(scene).context("linear time response")?;
-            let dt = scene.run().timestep_s;
-            let mut rec = RecordFile::create(path, scene, &record_options)?;
-            let run = engine::run_observed(scene, &mut |s| {
-                rec.observe(s, LinearPoint::at(&linear, s.t_s, dt))
-            })?;
-            rec.commit()?;
-            compare_run(scene, run, &options)?
+            Some(RecordFile::create(path, scene, &record_options)?)
+        }
+        None => None,
+    };
+    let mut csv = match &args.csv {
+        Some(path) => Some(CsvStream::create(path, &AlignedSample::COLUMNS)?),
+        None => None,
+    };
+    // Every sample streams to the recording and the CSV; only the figure needs the series.
+    let mut write_error = None;
+    let mut observe = |a: &AlignedSample| {
+        if let Some(rec) = rec.as_mut() {
+            let linear = LinearPoint {
+                heave_m: a.linear.heave_m,
+                pitch_rad: a.linear.pitch_rad,
+            };
+            rec.observe(a.engine, Some(linear));
+        }
+        if let (Some(csv), None) = (csv.as_mut(), &write_error) {
+            write_error = csv.row(&a.row()).err();
         }
     };
-    if let Some(path) = &args.csv {
-        c.to_table().save_csv(path)?;
+    let (engine, metrics, comparison) = match &args.plot {
+        None => {
+            let c = compare_streamed(scene, &options, &mut observe)?;
+            (c.engine, c.metrics, None)
+        }
+        Some(_) => {
+            let c = compare_kept(scene, &options, &mut observe)?;
+            (c.engine.clone(), c.metrics.clone(), Some(c))
+        }
+    };
+    if let Some(e) = write_error {
+        return Err(e.into());
     }
-    if let Some(path) = &args.plot {
+    if let Some(rec) = rec {
+        rec.commit()?;
+    }
+    if let Some(csv) = csv {
+        csv.commit()?;
+    }
+    if let (Some(path), Some(c)) = (&args.plot, &comparison) {
         plot::render(
             path,
             (1400, 1150),
             &CompareFigure {
-                comparison: &c,
+                comparison: c,
                 title: scene.name(),
                 linear_input: linear_input_name(scene),
             },
@@ -126,16 +153,15 @@ pub fn run(args: Args) -> Result<()> {
         .with_context(|| format!("plot for {}", args.scene.display()))?;
     }
     if args.json {
-        super::print_json(&to_json(&c));
+        super::print_json(&to_json(&metrics, &engine));
     } else {
-        print_summary(&mut *super::console(taken), scene, &c)?;
+        print_summary(&mut *super::console(taken), scene, &metrics)?;
     }
     Ok(())
 }
 
 /// The `--json` interface (`docs/json.md`): the first keys are fixed; add keys, never rename.
-pub fn to_json(c: &Comparison) -> serde_json::Value {
-    let m = &c.metrics;
+pub fn to_json(m: &Metrics, engine: &EngineRun) -> serde_json::Value {
     json!({
         "nrmse_heave": m.nrmse_heave,
         "nrmse_pitch": m.nrmse_pitch,
@@ -153,15 +179,14 @@ pub fn to_json(c: &Comparison) -> serde_json::Value {
         "max_lift_off_gap_m": m.max_lift_off_gap_m,
         "max_pitch_deg": m.max_pitch_deg,
         "small_angle_error": m.small_angle_error,
-        "steps": c.engine.steps,
-        "step_cost_us": c.engine.step_cost_us,
+        "steps": engine.steps,
+        "step_cost_us": engine.step_cost_us,
         "linear_tyre_pulls": m.linear_tyre_pulls,
         "linear_rim_strikes": m.linear_rim_strikes,
     })
 }
 
-fn print_summary(out: &mut dyn Write, scene: &Scene, c: &Comparison) -> std::io::Result<()> {
-    let m = &c.metrics;
+fn print_summary(out: &mut dyn Write, scene: &Scene, m: &Metrics) -> std::io::Result<()> {
     writeln!(out, "{}\n", super::text::one_line(scene.name()))?;
     writeln!(
         out,

@@ -3,9 +3,9 @@
 
 use super::UsageError;
 use anyhow::{Context, Result};
-use halfcar::linear::response::{road_inputs, simulate};
-use halfcar::linear::{frf, validity};
-use halfcar::series::{peak_signed, settle_time_s};
+use halfcar::linear::frf;
+use halfcar::linear::response::{respond_streamed, LinearResponse};
+use halfcar::output::CsvStream;
 use halfcar::AxleId;
 use halfcar::Scene;
 use serde_json::json;
@@ -57,52 +57,62 @@ pub fn per_axle(f: impl Fn(AxleId) -> serde_json::Value) -> serde_json::Value {
     json!({"front": f(AxleId::Front), "rear": f(AxleId::Rear)})
 }
 
-fn round_us(d: std::time::Duration) -> f64 {
-    (d.as_secs_f64() * 1e7).round() / 10.0
+/// Microseconds to a tenth.
+fn round_us(us: f64) -> f64 {
+    (us * 10.0).round() / 10.0
 }
 
 pub fn run(args: Args) -> Result<()> {
     let taken = super::stdout_taken(args.json, &[("--csv", args.csv.as_ref())])?;
     let scene = Scene::load(&args.scene)?;
-    let t_inputs = Instant::now();
-    let inputs = road_inputs(&scene).context("road inputs")?;
-    let inputs_us = round_us(t_inputs.elapsed());
-    let t_solve = Instant::now();
-    let r = simulate(
-        scene.vehicle(),
-        &inputs,
-        scene.initial(),
-        scene.run().timestep_s,
-    )
+    let mut csv = match &args.csv {
+        Some(path) => {
+            let names = LinearResponse::column_names(scene.vehicle().has_tyres());
+            Some(CsvStream::create(path, &names)?)
+        }
+        None => None,
+    };
+    // The response streams to the CSV a block at a time; memory holds only the summary.
+    let mut write_error = None;
+    let r = respond_streamed(&scene, csv.is_some(), &mut |block| {
+        if let (Some(csv), None) = (csv.as_mut(), &write_error) {
+            write_error = csv.rows(&block.to_table()).err();
+        }
+    })
     .context("linear time response")?;
-    let solve_us = round_us(t_solve.elapsed());
-    let onset = scene.rear_input_onset_s().context("rear input onset")?;
-    let settle = settle_time_s(&r.t_s, &r.heave_m, &r.pitch_rad, onset);
-    if let Some(path) = &args.csv {
-        r.to_table().save_csv(path)?;
+    if let Some(e) = write_error {
+        return Err(e.into());
     }
-    let steps = r.len() - 1;
+    if let Some(csv) = csv {
+        csv.commit()?;
+    }
+    let (solve_us, inputs_us) = (round_us(r.solve_us), round_us(r.inputs_us));
+    let onset = scene.rear_input_onset_s().context("rear input onset")?;
+    let s = &r.summary;
+    let settle = s.body.settle_time_s(onset);
+    let steps = r.steps;
+    let (peak_heave, peak_pitch) = (s.body.heave.peak().value, s.body.pitch.peak().value);
     if args.json {
         super::print_json(&json!({
-            "peak_heave_m": r.peak_heave_m(),
-            "peak_pitch_rad": r.peak_pitch_rad(),
+            "peak_heave_m": peak_heave,
+            "peak_pitch_rad": peak_pitch,
             "settle_time_s": settle,
             "steps": steps,
             "solve_us": solve_us,
             "inputs_us": inputs_us,
             "rear_input_onset_s": onset,
             "timestep_s": scene.run().timestep_s,
-            "peak_seat_acceleration_m_s2": peak_signed(&r.seat_acceleration_m_s2),
-            "peak_front_deflection_m": peak_signed(&r.front_deflection_m),
-            "peak_rear_deflection_m": peak_signed(&r.rear_deflection_m),
-            "peak_front_force_n": peak_signed(&r.front_force_n),
-            "peak_rear_force_n": peak_signed(&r.rear_force_n),
+            "peak_seat_acceleration_m_s2": s.seat_acceleration.value,
+            "peak_front_deflection_m": s.deflection[0].value,
+            "peak_rear_deflection_m": s.deflection[1].value,
+            "peak_front_force_n": s.force[0].value,
+            "peak_rear_force_n": s.force[1].value,
             "csv": args.csv.as_ref().map(|p| p.display().to_string()),
             "scene": scene.name(),
-            "min_tyre_force_n": per_axle(|a| json!(validity::min_tyre_force_n(&r, scene.vehicle(), a))),
-            "max_tyre_deflection_m": r.has_tyres().then(|| per_axle(|a| json!(validity::max_tyre_deflection_m(&r, a)))),
-            "tyre_pulls": validity::tyre_pulls(&r),
-            "rim_strikes": validity::rim_strikes(&r, scene.vehicle()),
+            "min_tyre_force_n": per_axle(|a| json!(s.min_tyre_force_n(a))),
+            "max_tyre_deflection_m": scene.vehicle().has_tyres().then(|| per_axle(|a| json!(s.max_tyre_deflection_m(a)))),
+            "tyre_pulls": s.tyres.pulls(),
+            "rim_strikes": s.tyres.rim_strikes(),
         }));
         return Ok(());
     }
@@ -113,12 +123,12 @@ pub fn run(args: Args) -> Result<()> {
         "steps                {steps} at {} s",
         scene.run().timestep_s
     )?;
-    writeln!(out, "peak heave           {:+.6} m", r.peak_heave_m())?;
-    writeln!(out, "peak pitch           {:+.6} rad", r.peak_pitch_rad())?;
+    writeln!(out, "peak heave           {peak_heave:+.6} m")?;
+    writeln!(out, "peak pitch           {peak_pitch:+.6} rad")?;
     writeln!(
         out,
         "peak seat accel.     {:+.3} m/s²",
-        peak_signed(&r.seat_acceleration_m_s2)
+        s.seat_acceleration.value
     )?;
     match settle {
         Some(s) => writeln!(
@@ -160,7 +170,7 @@ pub fn run_frf(args: FrfArgs) -> Result<()> {
     let t_solve = Instant::now();
     let resp = frf::frf_scene(&scene, args.min_hz, args.max_hz, args.points)
         .map_err(|e| frf_usage(&args, e))?;
-    let solve_us = round_us(t_solve.elapsed());
+    let solve_us = round_us(t_solve.elapsed().as_secs_f64() * 1e6);
     if let Some(path) = &args.csv {
         resp.to_table().save_csv(path)?;
     }

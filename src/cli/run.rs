@@ -4,6 +4,7 @@
 use super::linear::per_axle;
 use super::print_json;
 use halfcar::engine::{self, EngineRun};
+use halfcar::output::{CsvStream, WriteError};
 use halfcar::scene::SceneDocument;
 use serde_json::{json, Value};
 use std::io::Write;
@@ -64,8 +65,8 @@ pub fn summary(run: &EngineRun) -> Value {
         "min_speed_kmh": run.min_speed_kmh(),
         "climbed": run.climbed,
         "rear_input_start_s": run.rear_input_start_s,
-        "peak_front_rise_m": halfcar::series::peak_abs(&run.wheels[0].rise_m),
-        "peak_rear_rise_m": halfcar::series::peak_abs(&run.wheels[1].rise_m),
+        "peak_front_rise_m": run.extremes.peak_rise_m[0],
+        "peak_rear_rise_m": run.extremes.peak_rise_m[1],
         "min_tyre_force_n": per_axle(|a| json!(run.min_tyre_force_n[a as usize])),
         "max_tyre_deflection_m": run.max_tyre_deflection_m.map(|d| per_axle(|a| json!(d[a as usize]))),
     })
@@ -81,29 +82,39 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     )?;
     let doc = SceneDocument::load(&args.scene)?;
     let scene = doc.scene();
-    let run = match &args.record {
+    let mut rec = match &args.record {
         Some(path) => {
             let options = halfcar::record::RecordOptions {
                 rate_hz: args.record_hz,
                 scene_text: Some(doc.toml_text()),
                 command: "run".into(),
             };
-            let mut rec = halfcar::record::RecordFile::create(path, scene, &options)?;
-            // A recording streams every sample to disk; keep in memory only what the summary
-            // needs unless the CSV wants every column (memory stays ~6 columns × samples).
-            let columns = if args.csv.is_some() {
-                engine::Columns::All
-            } else {
-                engine::Columns::Summary
-            };
-            let run = engine::run_observed_keeping(scene, columns, &mut |s| rec.observe(s, None))?;
-            rec.commit()?;
-            run
+            Some(halfcar::record::RecordFile::create(path, scene, &options)?)
         }
-        None => engine::run(scene)?,
+        None => None,
     };
-    if let Some(path) = &args.csv {
-        run.to_table().save_csv(path)?;
+    let mut csv = match &args.csv {
+        Some(path) => Some(RunCsv::create(path, scene)?),
+        None => None,
+    };
+    // Samples stream to the recording and the CSV; memory holds only the summary.
+    let mut write_error = None;
+    let run = engine::run_observed_keeping(scene, engine::Columns::Summary, &mut |s| {
+        if let Some(rec) = rec.as_mut() {
+            rec.observe(s, None);
+        }
+        if let (Some(csv), None) = (csv.as_mut(), &write_error) {
+            write_error = csv.push(s).err();
+        }
+    })?;
+    if let Some(e) = write_error {
+        return Err(e.into());
+    }
+    if let Some(rec) = rec {
+        rec.commit()?;
+    }
+    if let Some(csv) = csv {
+        csv.commit()?;
     }
     if args.json {
         print_json(&summary(&run));
@@ -144,4 +155,46 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         }
     }
     Ok(())
+}
+
+/// `run --csv`: samples gathered a block of rows at a time ([`EngineRun::to_table`]'s
+/// columns) and written as the run goes. The file opens before the run, so that a bad path
+/// fails at once.
+struct RunCsv {
+    block: EngineRun,
+    file: CsvStream,
+}
+
+/// Rows written at a time.
+const CSV_BLOCK_ROWS: usize = 4096;
+
+impl RunCsv {
+    fn create(path: &std::path::Path, scene: &halfcar::Scene) -> Result<RunCsv, WriteError> {
+        let block = EngineRun::with_capacity(scene.vehicle().has_tyres(), CSV_BLOCK_ROWS);
+        let header = block.to_table();
+        let names: Vec<&str> = header.columns.iter().map(|(n, _)| n.as_str()).collect();
+        Ok(RunCsv {
+            file: CsvStream::create(path, &names)?,
+            block,
+        })
+    }
+
+    fn push(&mut self, s: &engine::Sample) -> Result<(), WriteError> {
+        self.block.push_columns(s);
+        if self.block.t_s.len() >= CSV_BLOCK_ROWS {
+            self.flush()?;
+        }
+        Ok(())
+    }
+
+    fn flush(&mut self) -> Result<(), WriteError> {
+        self.file.rows(&self.block.to_table())?;
+        self.block.clear_columns();
+        Ok(())
+    }
+
+    fn commit(mut self) -> Result<(), WriteError> {
+        self.flush()?;
+        self.file.commit()
+    }
 }

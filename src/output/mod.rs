@@ -9,4 +9,4 @@ mod table;
 
 pub use atomic::{write_atomic, AtomicFile, WriteError};
 pub use cleanup::remove_temporary_files;
-pub use table::Table;
+pub use table::{CsvStream, Table};
