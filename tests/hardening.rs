@@ -235,3 +235,34 @@ fn control_characters_in_a_name_are_escaped_on_the_terminal() {
     assert!(text.starts_with("car \\u{1b}[2J\\u{7}\n"), "{text}");
     assert!(!text.contains('\u{1b}') && !text.contains('\u{7}'));
 }
+
+/// Memory is bounded by the output, not by the duration: the CSVs stream to their files and
+/// only running metrics are kept. Ten times the run (60 s against 600 s at a 10 ms step:
+/// 54 000 more samples) must cost under 2 MiB more; keeping every column cost 15–27 MiB
+/// more (about 300–500 bytes a sample). The 1-hour figures: `cargo bench --bench memory`.
+#[cfg(target_os = "linux")]
+#[test]
+fn memory_does_not_grow_with_the_run() {
+    let bump = |duration_s: f64| {
+        paper_car(&format!(
+            "[run]\nspeed_kmh = 10.0\nduration_s = {duration_s}\ntimestep_s = 0.01\n\
+             [[obstacle]]\nkind = \"bump\"\nat_m = 1.0\nheight_m = 0.05\nlength_m = 2.0\n"
+        ))
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let (short, long) = (dir.path().join("60.toml"), dir.path().join("600.toml"));
+    std::fs::write(&short, bump(60.0)).unwrap();
+    std::fs::write(&long, bump(600.0)).unwrap();
+    let csv = dir.path().join("out.csv");
+    let csv = csv.to_str().unwrap();
+    for command in ["compare", "run", "linear"] {
+        let rss = |scene: &std::path::Path| {
+            let (ok, kib) = common::peak_rss_kib(&[command, scene.to_str().unwrap(), "--csv", csv]);
+            assert!(ok, "{command} {}", scene.display());
+            kib
+        };
+        let (a, b) = (rss(&short), rss(&long));
+        eprintln!("{command} --csv: peak RSS {a} KiB for 60 s, {b} KiB for 600 s");
+        assert!(b < a + 2048, "{command}: {a} KiB → {b} KiB");
+    }
+}

@@ -93,6 +93,25 @@ pub fn halfcar_within(args: &[&str], limit: std::time::Duration) -> Output {
     }
 }
 
+/// Runs `halfcar ARGS` with its output discarded and returns whether it exited 0 and its peak
+/// resident memory, KiB (the kernel's `ru_maxrss` of the child).
+#[cfg(target_os = "linux")]
+pub fn peak_rss_kib(args: &[&str]) -> (bool, u64) {
+    let child = command()
+        .args(args)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .expect("the binary runs");
+    let mut status = 0;
+    // SAFETY: rusage is plain data, and wait4 reaps only our own child, once.
+    let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
+    let pid = unsafe { libc::wait4(child.id() as i32, &mut status, 0, &mut usage) };
+    assert_eq!(pid, child.id() as i32, "wait4 reaps the child");
+    let exited_0 = libc::WIFEXITED(status) && libc::WEXITSTATUS(status) == 0;
+    (exited_0, usage.ru_maxrss as u64)
+}
+
 /// Asserts the run exited 0 (printing its exit code and stderr if not) and returns stdout.
 pub fn ok(out: &Output) -> String {
     assert!(
