@@ -75,6 +75,10 @@ fn wrong_type() {
         &edit("mass_kg = 103.5", "mass_kg = \"heavy\""),
         &["line 8", "invalid type"],
     );
+    rejects(
+        &format!("{GOOD}\n[engine]\nspin_correction = 1\n"),
+        &["invalid type", "expected a boolean"],
+    );
 }
 
 #[test]

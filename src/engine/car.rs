@@ -331,8 +331,15 @@ fn wheel_collider(scene: &Scene, r: f64, groups: InteractionGroups) -> ColliderB
         WheelShape::Cylinder => ColliderBuilder::cylinder((0.5 * e.wheel_width_m) as f32, r as f32)
             .rotation(Vector::new(std::f32::consts::FRAC_PI_2, 0.0, 0.0)),
     };
+    // The spin correction ([`super::spin`]) runs on the contacts of flagged colliders.
+    let hooks = if e.spin_correction {
+        ActiveHooks::MODIFY_SOLVER_CONTACTS
+    } else {
+        ActiveHooks::empty()
+    };
     shape
         .density(0.0)
         .friction(e.friction as f32)
         .collision_groups(groups)
+        .active_hooks(hooks)
 }

@@ -25,6 +25,10 @@
 //!   f64 path every 64 steps; `torque` drives the rear wheel with a torque, capped at
 //!   `max_drive_torque_nm`, its reaction on the chassis, that governs the wheel's rim speed
 //!   to the scene speed.
+//! - **Spin correction** (`[engine] spin_correction`, `src/engine/spin.rs`): a
+//!   contact-modification hook on each wheel's collider takes the wheel's spin out of the
+//!   contact separation Rapier tracks within a step; without it a rolling wheel's spring
+//!   settles compressed at one solver iteration (`docs/performance.md`).
 //! - Sleeping is off on every body; solver iterations and contact softness come from
 //!   `[engine]`, the step from `[run]`.
 //!
@@ -43,6 +47,7 @@ pub mod ground;
 mod origin;
 mod probe;
 mod sample;
+mod spin;
 mod suspension;
 mod world;
 

@@ -2,6 +2,7 @@
 //! they share, and steps them together.
 
 use super::car::Car;
+use super::spin::SpinCorrection;
 use super::{EngineError, Sample};
 use crate::road::Road;
 use crate::scene::Scene;
@@ -80,6 +81,10 @@ fn physics_world(scene: &Scene) -> PhysicsWorld {
     // No CCD: a wheel moves millimetres per step against a radius of tenths of a metre, so
     // nothing can tunnel, and the fast-motion test costs a share of every step.
     ip.max_ccd_substeps = 0;
+    // Coulomb friction (a friction row pair per contact point): Rapier's simplified model
+    // (a pair per manifold and a twist row) leaves the contacts' surface velocity out of the
+    // separation it tracks, and the spin correction is such a velocity (`super::spin`).
+    ip.friction_model = FrictionModel::Coulomb;
     ip.contact_softness = SpringCoefficients::new(
         e.contact_natural_frequency_hz as f32,
         e.contact_damping_ratio as f32,
@@ -96,6 +101,7 @@ fn physics_world(scene: &Scene) -> PhysicsWorld {
 /// world, each on its own road ([`Simulation::new_many`]).
 pub struct Simulation {
     world: PhysicsWorld,
+    hooks: SpinCorrection,
     cars: Vec<Car>,
     dt_s: f64,
     steps: usize,
@@ -127,6 +133,7 @@ impl Simulation {
         }
         Ok(Simulation {
             world,
+            hooks: SpinCorrection::new(scene.run.timestep_s),
             cars,
             dt_s: scene.run.timestep_s,
             steps: scene.run.steps(),
@@ -201,7 +208,7 @@ impl Simulation {
             car.hold_rig(&mut self.world, now_s, self.done);
             car.drive_torque_nm = car.apply_drive(&mut self.world);
         }
-        self.world.step();
+        self.world.step_with_events(&self.hooks, &());
         self.done += 1;
         let t = self.done as f64 * self.dt_s;
         let mut first_error = None;

@@ -93,6 +93,10 @@ pub struct EngineSettings {
     pub contact_damping_ratio: f64,
     /// Cap on the rear-wheel drive torque for `drive = "torque"`, N·m. Default 400.
     pub max_drive_torque_nm: f64,
+    /// Whether each wheel's contacts take the wheel's spin out of the separation Rapier's
+    /// solver tracks within a step (without it, a rolling wheel's spring settles compressed
+    /// at one solver iteration: `docs/performance.md`). Default true.
+    pub spin_correction: bool,
 }
 
 impl Default for EngineSettings {
@@ -107,6 +111,7 @@ impl Default for EngineSettings {
             contact_natural_frequency_hz: 300.0,
             contact_damping_ratio: 10.0,
             max_drive_torque_nm: 400.0,
+            spin_correction: true,
         }
     }
 }

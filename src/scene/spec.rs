@@ -178,6 +178,9 @@ pub struct EngineSpec {
     pub contact_damping_ratio: Option<f64>,
     /// Drive torque cap for `drive = "torque"`, N·m (> 0). Default 400.
     pub max_drive_torque_nm: Option<f64>,
+    /// Whether the wheels' contacts take the wheel's spin out of the solver's separation.
+    /// Default true.
+    pub spin_correction: Option<bool>,
 }
 
 impl ObstacleSpec {

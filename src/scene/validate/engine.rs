@@ -68,5 +68,6 @@ pub(super) fn engine(raw: Option<&EngineSpec>) -> Result<EngineSettings, SceneEr
             Bound::Positive,
             d.max_drive_torque_nm,
         )?,
+        spin_correction: e.spin_correction.unwrap_or(d.spin_correction),
     })
 }
