@@ -447,9 +447,9 @@ fn torque_drive_says_whether_it_climbed() {
 ///   0.06 µm; printed 0.2 µm and 0.06 µrad). Before, at this distance a position step of
 ///   27.8 mm was rounded to 0.24 mm.
 ///
-/// (The car does not ride at its static height at 100 km/h: with 1 solver iteration a
-/// rolling wheel's spring settles 13 mm compressed, growing as v², 0.35 mm at 20 km/h, 90
-/// times less at 4 iterations. It is a steady offset, docs/models.md, `solver_iterations`.)
+/// (The car rides at its static height at 100 km/h only thanks to the spin correction:
+/// without it, at 1 solver iteration, the springs settle 13 mm compressed;
+/// `rolling_cars_keep_their_static_deflection_at_one_iteration`.)
 #[test]
 fn floating_origin_keeps_path_and_ride_3_6_km_down_the_road() {
     let s = scene(
@@ -629,11 +629,12 @@ fn divergence_names_time_and_body() {
 /// The cheapest settings measured that keep the accuracy above: 1 solver iteration
 /// (`[engine] solver_iterations = 1`, with Rapier's one stabilization pass), the
 /// configuration whose step cost docs/performance.md compares with MuJoCo's. Measured
-/// (docs/models.md, and printed here): free vibration 0.087 % / 0.058 % NRMSE, undamped
-/// energy within 1.55 % over 10 s (the 1 ms symplectic step's own wander; the spring's 0.1 %
-/// numerical damping share drains ~0.3 %), ring-down within 0.03 %. Without the stabilization pass friction is solved on the
-/// position-correction velocities too, and the energy wanders 1.97 %, too near the bound to
-/// count as passing. The same bounds as the default-settings tests: free vibration within
+/// (docs/models.md, and printed here): free vibration 0.086 % / 0.059 % NRMSE, undamped
+/// energy within 1.54 % over 10 s (the 1 ms symplectic step's own wander; the spring's 0.1 %
+/// numerical damping share drains ~0.3 %), ring-down within 0.03 %. Without the
+/// stabilization pass friction is solved on the position-correction velocities too: the
+/// energy wandered 1.97 % before the spin correction (1.53 % with it), and the 4-DOF car's
+/// front spring stands 3.3 mm compressed at rest (docs/performance.md). The same bounds as the default-settings tests: free vibration within
 /// 1 % NRMSE of exp(A t) x0, ring-down frequencies within 1 % of `modes`, undamped energy
 /// within 2 % over 10 s, and the log still throws the car (both wheels off the ground for
 /// over 0.2 s, CG up over 0.3 m).
@@ -669,4 +670,63 @@ fn fast_settings_keep_the_accuracy() {
     let peak_rise = run.heave_m.iter().fold(f64::MIN, |m, v| m.max(*v));
     eprintln!("fast: log peak heave {peak_rise:.3} m");
     assert!(peak_rise > 0.3);
+}
+
+/// Mean suspension deflection, front and rear, m, over the last 0.5 s of 2 s on a flat road
+/// at `speed_kmh`: the car of the shipped scene `name` with `engine` in `[engine]`.
+fn rolling_deflection(name: &str, speed_kmh: f64, engine: &str) -> [f64; 2] {
+    let text = common::scene_text(name);
+    let car = &text[..text.find("\n[run]").expect("the scene has a [run] table")];
+    let s = Scene::from_toml_str(
+        &format!(
+            "{car}\n[run]\nspeed_kmh = {speed_kmh}\nduration_s = 2.0\ntimestep_s = 0.001\n\
+             [engine]\nsolver_iterations = 1\n{engine}"
+        ),
+        &scene_path(name),
+    )
+    .unwrap();
+    let run = engine::run(&s).unwrap();
+    AxleId::BOTH.map(|axle| {
+        let d = &run.wheel(axle).deflection_m;
+        d[d.len() - 500..].iter().sum::<f64>() / 500.0
+    })
+}
+
+/// At 1 solver iteration a rolling car rides at its static deflection, the paper's rigid
+/// wheels (scenes/baja-paper.toml) and the tyres' tread rings (scenes/baja-4dof.toml) alike.
+/// Without the spin correction ([engine] spin_correction = false) Rapier reads the rise of a
+/// contact point carried round by the spinning wheel, r·(ωh)²/2 a step, as a gap, and the
+/// spring settled compressed by 13.4 / 11.9 mm at 100 km/h and 0.35 / 0.30 mm at 20 km/h
+/// on the rigid wheels, and the 4-DOF rear by 0.14 mm at 100 km/h (docs/performance.md,
+/// `cargo run --release --example spring_offset`). Bound: the deflection at 20 and 100 km/h
+/// is within 0.01 mm of the deflection at rest, a sixth of what 4 iterations left at
+/// 20 km/h before the correction (0.06 mm) and a fifteenth at 100 km/h (0.15 mm); measured
+/// within 1 µm. The uncorrected car must miss it by over ten times, or the bound proves
+/// nothing.
+#[test]
+fn rolling_cars_keep_their_static_deflection_at_one_iteration() {
+    const BOUND_M: f64 = 1e-5;
+    for name in ["baja-paper.toml", "baja-4dof.toml"] {
+        let rest = rolling_deflection(name, 0.0, "");
+        for speed in [20.0, 100.0] {
+            let d = rolling_deflection(name, speed, "");
+            let off = [d[0] - rest[0], d[1] - rest[1]];
+            eprintln!(
+                "{name} at {speed} km/h, 1 iteration: offset {:+.4} / {:+.4} mm",
+                1e3 * off[0],
+                1e3 * off[1]
+            );
+            assert!(
+                off.iter().all(|o| o.abs() < BOUND_M),
+                "{name} {speed}: {off:?}"
+            );
+        }
+        let d = rolling_deflection(name, 100.0, "spin_correction = false");
+        let worst = (d[0] - rest[0]).abs().max((d[1] - rest[1]).abs());
+        eprintln!(
+            "{name} at 100 km/h without the spin correction: offset {:.4} mm",
+            1e3 * worst
+        );
+        assert!(worst > 10.0 * BOUND_M, "{name}: {worst}");
+    }
 }
