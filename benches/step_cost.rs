@@ -60,6 +60,14 @@ fn settings(c: &mut Criterion) {
         ]);
         group.bench_function(name, |b| b.iter_custom(|iters| time_steps(&scene, iters)));
     }
+    // What the spin correction costs: its hook, and the full narrow-phase update of every
+    // wheel pair it brings (docs/performance.md).
+    let text = std::fs::read_to_string(LOG).expect("scenes/baja-log.toml reads")
+        + "\n[engine]\nsolver_iterations = 1\nspin_correction = false\n";
+    let scene = Scene::from_toml_str(&text, LOG.as_ref()).expect("the bench scene is valid");
+    group.bench_function("fast_1_1_without_spin_correction", |b| {
+        b.iter_custom(|iters| time_steps(&scene, iters))
+    });
     group.finish();
 }
 
