@@ -49,17 +49,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for path in &scenes {
         let reference = run(path, &format!("solver_iterations = {REFERENCE_ITERATIONS}"))?;
         for correction in [false, true] {
-            print!("| {path} | {correction} |");
+            let mut row = format!("| {path} | {correction} |");
             for n in ITERATIONS {
                 let engine = format!("solver_iterations = {n}\nspin_correction = {correction}");
                 let (heave, pitch) = run(path, &engine)?;
-                print!(
+                row += &format!(
                     " {:.3} / {:.3} |",
                     100.0 * nrmse(&heave, &reference.0),
                     100.0 * nrmse(&pitch, &reference.1)
                 );
             }
-            println!();
+            println!("{row}");
         }
     }
     Ok(())

@@ -52,7 +52,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let vehicle = car_text(path)?;
         for iterations in [1, 4] {
             for correction in [false, true] {
-                print!("| {car} | {iterations} | {correction} |");
+                let mut row = format!("| {car} | {iterations} | {correction} |");
                 for v in SPEEDS_KMH {
                     let text = format!(
                         "{vehicle}\n[run]\nspeed_kmh = {v}\nduration_s = {DURATION_S}\n\
@@ -62,9 +62,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     );
                     let scene = Scene::from_toml_str(&text, Path::new(path))?;
                     let [f, r] = offsets_mm(&scene)?;
-                    print!(" {f:+.3} / {r:+.3} |");
+                    row += &format!(" {f:+.3} / {r:+.3} |");
                 }
-                println!();
+                println!("{row}");
             }
         }
     }
