@@ -5,7 +5,6 @@
 //! anyway. `cargo bench --bench memory` (a few minutes: each hour-long command runs once).
 
 #[path = "../tests/common/mod.rs"]
-#[allow(dead_code)]
 mod common;
 
 fn scene(dir: &std::path::Path, duration_s: f64) -> std::path::PathBuf {
@@ -23,7 +22,10 @@ fn scene(dir: &std::path::Path, duration_s: f64) -> std::path::PathBuf {
 #[cfg(target_os = "linux")]
 fn main() {
     // `cargo bench` passes `--bench`; any other argument filters the commands by name.
-    let filter: Vec<String> = std::env::args().skip(1).filter(|a| !a.starts_with("--")).collect();
+    let filter: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| !a.starts_with("--"))
+        .collect();
     let dir = tempfile::tempdir().expect("a temporary directory");
     let (minute, hour) = (scene(dir.path(), 60.0), scene(dir.path(), 3600.0));
     let commands: [&[&str]; 5] = [
@@ -33,7 +35,10 @@ fn main() {
         &["compare", "--csv", "/dev/null"],
         &["linear", "--csv", "/dev/null"],
     ];
-    println!("{:<28} {:>14} {:>14}", "command (gentle bump, 1 kHz)", "1 min, MiB", "1 h, MiB");
+    println!(
+        "{:<28} {:>14} {:>14}",
+        "command (gentle bump, 1 kHz)", "1 min, MiB", "1 h, MiB"
+    );
     for args in commands {
         let name = args.join(" ");
         if !filter.is_empty() && !filter.iter().any(|f| name.contains(f.as_str())) {

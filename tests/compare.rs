@@ -8,6 +8,7 @@ mod common;
 
 use common::{
     files_in, halfcar, json, keys, ok, parse_csv, scene_arg, scene_path, scene_text, stderr,
+    temp_scene,
 };
 use halfcar::compare::{compare, CompareOptions};
 use halfcar::series::nrmse;
@@ -284,26 +285,43 @@ fn cli_compare_record_has_the_linear_prediction() {
     assert_eq!(signals, 151);
 }
 
-/// The paper's pulse as a road (`scenes/baja-paper.toml`): leaving the 0.4 m spike, the front
-/// wheel breaks contact five times in 15 ms (0.507, 0.510, 0.513, 0.516 s for 1–2 ms each,
-/// then 0.522 s for the long flight; `halfcar run` before the merge rule), touching down for
-/// 1–4 steps in between. That is one bounce: one lift-off with 4 brief touches and one line in
-/// the verdict, beside the separate 7 mm hop at 0.46 s (41 ms earlier).
-#[test]
-fn front_wheel_chatter_on_the_paper_pulse_is_one_bounce() {
-    let out = halfcar(&["compare", "scenes/baja-paper.toml", "--json"]);
-    assert_eq!(out.status.code(), Some(0));
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    let front: Vec<&serde_json::Value> = v["lift_off"]
+/// The front lift-offs of `halfcar compare --json` on the paper's pulse as a road
+/// (`scenes/baja-paper.toml`) followed by `engine`, and the verdict's lines about them.
+fn paper_front_flights(engine: &str) -> (Vec<serde_json::Value>, Vec<String>) {
+    let text = format!("{}\n{engine}", scene_text("baja-paper.toml"));
+    let (_dir, path) = temp_scene("paper.toml", text);
+    let v = json(&halfcar(&["compare", path.to_str().unwrap(), "--json"]));
+    let front = v["lift_off"]
         .as_array()
         .unwrap()
         .iter()
         .filter(|l| l["wheel"] == "front")
+        .cloned()
         .collect();
+    let reasons = v["reasons"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r.as_str().unwrap().to_string())
+        .filter(|r| r.starts_with("front wheel airborne"))
+        .collect();
+    (front, reasons)
+}
+
+/// Leaving the paper's 0.4 m spike, the uncorrected engine (`spin_correction = false`: the
+/// contact reads the rise of a point carried round by the spinning wheel as a gap,
+/// docs/performance.md) breaks the front contact five times in 15 ms (0.507, 0.510, 0.513,
+/// 0.516, then 0.522 s for the long flight), touching down for 1–4 steps in between. The merge
+/// rule makes that one bounce: one lift-off with 4 brief touches, one line in the verdict,
+/// beside the separate 7 mm hop at 0.46 s. With the correction (the default) the wheel leaves
+/// once, at 0.519 s, with no touch: the chatter was the artefact.
+#[test]
+fn front_wheel_chatter_on_the_paper_pulse_is_one_bounce() {
     let span =
         |l: &serde_json::Value| (l["start_s"].as_f64().unwrap(), l["end_s"].as_f64().unwrap());
+    let (front, lines) = paper_front_flights("[engine]\nspin_correction = false\n");
     assert_eq!(front.len(), 2, "{front:?}");
-    let (hop, bounce) = (span(front[0]), span(front[1]));
+    let (hop, bounce) = (span(&front[0]), span(&front[1]));
     assert!(hop.0 > 0.45 && hop.1 < 0.47, "{hop:?}");
     assert!(
         (bounce.0 - 0.507).abs() < 1.5e-3 && bounce.1 > 1.3,
@@ -311,18 +329,12 @@ fn front_wheel_chatter_on_the_paper_pulse_is_one_bounce() {
     );
     assert_eq!(front[1]["touches"], 4);
     assert_eq!(front[0]["touches"], 0);
-    let reasons: Vec<&str> = v["reasons"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|r| r.as_str().unwrap())
-        .collect();
-    let lines: Vec<&&str> = reasons
-        .iter()
-        .filter(|r| r.starts_with("front wheel airborne 0.5"))
-        .collect();
     assert_eq!(
-        lines,
-        [&"front wheel airborne 0.51–1.40 s, 102.5 cm, 4 brief touches"]
+        lines[1],
+        "front wheel airborne 0.51–1.40 s, 102.5 cm, 4 brief touches"
     );
+    let (front, _) = paper_front_flights("");
+    assert_eq!(front.len(), 2, "{front:?}");
+    assert!((span(&front[1]).0 - 0.519).abs() < 1.5e-3, "{front:?}");
+    assert!(front.iter().all(|l| l["touches"] == 0), "{front:?}");
 }

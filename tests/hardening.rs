@@ -193,7 +193,7 @@ fn a_chassis_turned_over_is_divergence() {
 }
 
 /// On a flat road the linear response is 0: its range is floored at 5 mm / 5 mrad, and the
-/// engine's 0.09 mm of contact sag is well inside the verdict's 5 %.
+/// engine's sag on its soft contacts (0.012 mm) is well inside the verdict's 5 %.
 #[test]
 fn a_flat_road_is_valid() {
     let scene = paper_car("[run]\nspeed_kmh = 20.0\nduration_s = 2.0\ntimestep_s = 0.001\n");

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{files_in, halfcar, ok, scene_arg, stderr};
+use common::{files_in, halfcar, json, ok, scene_arg, stderr};
 
 fn base64_decode(s: &str) -> Vec<u8> {
     let value = |c: u8| -> u32 {
@@ -199,7 +199,13 @@ fn report_names_the_input_the_class_and_the_model_of_each_line() {
     assert!(frf.contains("0.241 s") && frf.contains("0.280 s"), "{frf}");
     let response = section(&html, "response");
     assert!(response.contains("<th>linear (prescribed pulse)</th>"));
-    assert!(response.contains(spike) && response.contains("466.13 %"));
+    // The note quotes the comparison's own NRMSE of heave.
+    let c = json(&halfcar(&["compare", &scene, "--json"]));
+    let nrmse = format!("{:.2} %", 100.0 * c["nrmse_heave"].as_f64().unwrap());
+    assert!(
+        response.contains(spike) && response.contains(&nrmse),
+        "{nrmse}"
+    );
     assert!(
         !html.contains("envelope)</th>"),
         "the pulse is not a road envelope"
@@ -212,11 +218,24 @@ fn report_names_the_input_the_class_and_the_model_of_each_line() {
         "no band graded on its own"
     );
     assert!(criteria.contains("linear model's peak pitch within the small-angle limit"));
-    assert!(criteria.contains("The engine (Rapier) pitches at most 59.34°, beyond"));
+    // The engine's figures as `halfcar compare` gives them, each line saying its model.
+    let pitch_deg = c["max_pitch_deg"].as_f64().unwrap();
+    let engine_pitch = format!("The engine (Rapier) pitches at most {pitch_deg:.2}°, beyond");
+    assert!(criteria.contains(&engine_pitch), "{engine_pitch}");
     let verdict = section(&html, "verdict");
-    assert!(verdict.contains("<li>engine (Rapier): pitch 59.3° &gt; 10.0°"));
-    assert!(verdict.contains(
-        "<li>engine against the linear model (prescribed pulse): NRMSE of heave 466.1 %"
-    ));
-    assert!(verdict.contains("front wheel airborne 0.51–1.40 s, 102.5 cm, 4 brief touches"));
+    assert!(verdict.contains(&format!(
+        "<li>engine (Rapier): pitch {pitch_deg:.1}° &gt; 10.0°"
+    )));
+    assert!(verdict.contains(&format!(
+        "<li>engine against the linear model (prescribed pulse): NRMSE of heave {:.1} %",
+        100.0 * c["nrmse_heave"].as_f64().unwrap()
+    )));
+    let flight = c["reasons"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r.as_str().unwrap())
+        .find(|r| r.starts_with("front wheel airborne 0.5"))
+        .expect("the front wheel flies off the spike");
+    assert!(verdict.contains(flight), "{flight}");
 }

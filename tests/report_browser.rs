@@ -189,10 +189,13 @@ fn the_browser_check_finds_broken_images_overflow_and_a_console_error() {
         .map(|(i, _)| i + data.len())
         .collect();
     let spoil = |html: &mut String, at: usize| html.replace_range(at..at + 16, "AAAAAAAAAAAAAAAA");
-    // Just past the signature and the IHDR chunk's start, then the middle of the third image.
-    spoil(&mut html, starts[0] + 40);
+    // The third image cut after half its data (a truncated stream draws only its top part;
+    // garbage in the middle of a deflate stream may still decode), then the first spoilt just
+    // past the signature and the IHDR chunk's start.
     let end = starts[2] + html[starts[2]..].find('"').unwrap();
-    spoil(&mut html, (starts[2] + end) / 2);
+    let half = starts[2] + (end - starts[2]) / 8 * 4;
+    html.replace_range(half..end, "");
+    spoil(&mut html, starts[0] + 40);
     let broken = html.replacen(
         "</body>",
         "<div style=\"width:1000px\">wide</div><script>console.error('spoilt')</script></body>",

@@ -149,7 +149,7 @@ impl TyreWarnings {
 
 /// Smallest heave range an NRMSE divides by, m. A linear response that moves less (on a flat
 /// road it is 0) is measured against 5 mm, so that the verdict's 5 % is a quarter millimetre:
-/// above the engine's static contact sag (0.09 mm), below anything a ride study resolves.
+/// above the engine's static sag on its contacts (docs/verdict.md), below what a ride study resolves.
 pub const NRMSE_MIN_HEAVE_RANGE_M: f64 = 5e-3;
 
 /// Smallest pitch range an NRMSE divides by, rad: 5 mrad (0.29°), as for heave.
@@ -232,7 +232,8 @@ impl Meter {
     pub(super) fn push(&mut self, engine: [f64; 3], linear: &LinearSample, measured: [f64; 2]) {
         let [t, heave, pitch] = engine;
         self.engine.push(t, heave, pitch);
-        self.linear.push(linear.t_s, linear.heave_m, linear.pitch_rad);
+        self.linear
+            .push(linear.t_s, linear.heave_m, linear.pitch_rad);
         self.measured.push(t, measured[0], measured[1]);
         self.nrmse[0].push(heave, linear.heave_m);
         self.nrmse[1].push(pitch, linear.pitch_rad);

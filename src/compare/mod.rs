@@ -33,14 +33,14 @@ pub use metrics::{
 use crate::engine::{self, EngineError, EngineRun, Sample};
 use crate::linear::inputs::RoadSampler;
 use crate::linear::response::{
-    road_inputs, simulate, InputSample, LinearResponse, LinearSample, LinearStepper,
-    ResponseError, WheelInputs,
+    road_inputs, simulate, InputSample, LinearResponse, LinearSample, LinearStepper, ResponseError,
+    WheelInputs,
 };
-use metrics::Meter;
 use crate::output::Table;
 use crate::scene::Scene;
 use crate::series::active_intervals;
 use crate::vehicle::AxleId;
+use metrics::Meter;
 
 /// A comparison could not be made.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -100,7 +100,8 @@ pub fn compare_run(
         engine.wheel(AxleId::Rear).rise_m.clone(),
     );
     let linear_measured = simulate(&scene.vehicle, &measured, &scene.initial, dt)?;
-    let mut stepper = LinearStepper::new(&scene.vehicle, dt, &scene.initial).map_err(ResponseError::from)?;
+    let mut stepper =
+        LinearStepper::new(&scene.vehicle, dt, &scene.initial).map_err(ResponseError::from)?;
     let tyres = stepper.has_tyres();
     let mut linear = LinearResponse::default();
     let mut meter = Meter::new(&scene.vehicle, engine.rear_input_start_s);

@@ -136,7 +136,8 @@ impl RoadSampler {
     pub fn new(scene: &Scene) -> Result<RoadSampler, ResponseError> {
         let shapes = scene.geometric_shapes();
         let wheelbase = scene.vehicle.wheelbase_m();
-        let envelope = |axle: AxleId| Envelope::new(&shapes, scene.vehicle.axle(axle).wheel_radius_m);
+        let envelope =
+            |axle: AxleId| Envelope::new(&shapes, scene.vehicle.axle(axle).wheel_radius_m);
         let envelopes = if shapes.is_empty() {
             None
         } else {

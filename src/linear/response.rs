@@ -6,18 +6,18 @@
 //! The rates in [`WheelInputs`] enter only the outputs at the sample instants (q̇ = p + M⁻¹B_c u,
 //! accelerations, damper forces), never the state.
 
+use super::inputs::RoadSampler;
+use super::summary::ResponseSummary;
 use super::LinearError;
 use crate::output::Table;
 use crate::road::envelope::EnvelopeError;
 use crate::scene::{InitialState, Scene};
 use crate::series::peak_signed;
-use super::inputs::RoadSampler;
-use super::summary::ResponseSummary;
 use crate::vehicle::{AxleId, Vehicle};
 
 pub use super::discrete::{DiscreteModel, Discretization, Discretization4};
-pub use super::stepper::{InputSample, LinearSample, LinearStepper, LinearWheel};
 pub use super::inputs::{pulse_at, road_inputs, WheelInputs};
+pub use super::stepper::{InputSample, LinearSample, LinearStepper, LinearWheel};
 
 /// An error of [`simulate`].
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -313,7 +313,8 @@ impl LinearResponse {
         self.heave_velocity_m_s.push(s.heave_velocity_m_s);
         self.pitch_velocity_rad_s.push(s.pitch_velocity_rad_s);
         self.heave_acceleration_m_s2.push(s.heave_acceleration_m_s2);
-        self.pitch_acceleration_rad_s2.push(s.pitch_acceleration_rad_s2);
+        self.pitch_acceleration_rad_s2
+            .push(s.pitch_acceleration_rad_s2);
         self.front_input_m.push(s.input.height_m[0]);
         self.rear_input_m.push(s.input.height_m[1]);
         self.front_deflection_m.push(f.deflection_m);

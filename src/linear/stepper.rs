@@ -85,7 +85,10 @@ impl LinearStepper {
         initial: &InitialState,
     ) -> Result<LinearStepper, LinearError> {
         let model = match Discretization4::new(vehicle, timestep_s) {
-            Some(d) => Model::Tyred(Chain::new(d?, initial_q4(initial)), TyredConsts::of(vehicle)),
+            Some(d) => Model::Tyred(
+                Chain::new(d?, initial_q4(initial)),
+                TyredConsts::of(vehicle),
+            ),
             None => {
                 let d = Discretization::new(vehicle, timestep_s)?;
                 Model::Rigid(Chain::new(d, initial_q2(initial)), RigidConsts::of(vehicle))
@@ -161,7 +164,9 @@ impl<const N: usize, const S: usize> Chain<N, S> {
     /// z_{k+1} = Φ z_k + G₀ u_k + G₁ u_{k+1}.
     fn advance(&mut self, last: Option<[f64; 2]>, u: &InputSample) -> [f64; S] {
         self.z = match last {
-            None => self.d.initial_state(self.initial.0, self.initial.1, u.height_m),
+            None => self
+                .d
+                .initial_state(self.initial.0, self.initial.1, u.height_m),
             Some([a0, a1]) => {
                 let [b0, b1] = u.height_m;
                 let (g0, g1) = (&self.g0, &self.g1);
@@ -267,7 +272,9 @@ impl TyredAxle {
                 x_m: v.axle_x_m(id),
                 k: a.stiffness_n_per_m,
                 c: a.damping_ns_per_m,
-                tyre: a.tyre.expect("a 4-DOF discretization exists only with tyres"),
+                tyre: a
+                    .tyre
+                    .expect("a 4-DOF discretization exists only with tyres"),
                 static_load_n: v.static_tyre_load_n(id),
             }
         })
@@ -284,7 +291,8 @@ impl TyredAxle {
             deflection_m: d,
             force_n: f,
             hub_m: hub[0],
-            tyre_deflection_m: self.static_load_n / self.tyre.stiffness_n_per_m + (road[0] - hub[0]),
+            tyre_deflection_m: self.static_load_n / self.tyre.stiffness_n_per_m
+                + (road[0] - hub[0]),
             tyre_force_n: self.static_load_n + t,
         }
     }

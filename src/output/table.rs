@@ -87,7 +87,9 @@ impl CsvStream {
     /// Appends every row of `table`, whose columns are the header's.
     pub fn rows(&mut self, table: &Table) -> Result<(), WriteError> {
         debug_assert_eq!(table.columns.len(), self.columns);
-        table.write_rows(&mut self.file).map_err(|e| self.file.error(e))
+        table
+            .write_rows(&mut self.file)
+            .map_err(|e| self.file.error(e))
     }
 
     /// Puts the file in place.

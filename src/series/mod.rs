@@ -94,7 +94,11 @@ pub fn intervals_where(t_s: &[f64], flags: impl IntoIterator<Item = bool>) -> Ve
     for (&t, on) in t_s.iter().zip(flags) {
         intervals.push(t, 0.0, on, f64::min);
     }
-    intervals.finish().into_iter().map(|(a, b, _)| (a, b)).collect()
+    intervals
+        .finish()
+        .into_iter()
+        .map(|(a, b, _)| (a, b))
+        .collect()
 }
 
 /// The first time `y` crosses below `level`, interpolated between the samples either side, s.

@@ -77,7 +77,11 @@ impl BandExit {
             }
         }
         let limit = self.band * self.peak.value.abs();
-        while self.kept.last().is_some_and(|k| k.abs <= abs || k.abs <= limit) {
+        while self
+            .kept
+            .last()
+            .is_some_and(|k| k.abs <= abs || k.abs <= limit)
+        {
             self.kept.pop();
         }
         if abs > limit {
@@ -278,7 +282,10 @@ mod tests {
         let mut exit = BandExit::new(0.02);
         for k in 0..10_000 {
             let t = k as f64 * 1e-3;
-            exit.push(t, (-0.4 * 4.0 * std::f64::consts::PI * t).exp() * (12.0 * t).sin());
+            exit.push(
+                t,
+                (-0.4 * 4.0 * std::f64::consts::PI * t).exp() * (12.0 * t).sin(),
+            );
         }
         assert!(exit.kept.len() < 800, "{}", exit.kept.len());
     }

@@ -97,6 +97,7 @@ pub fn halfcar_within(args: &[&str], limit: std::time::Duration) -> Output {
 /// resident memory, KiB (the kernel's `ru_maxrss` of the child).
 #[cfg(target_os = "linux")]
 pub fn peak_rss_kib(args: &[&str]) -> (bool, u64) {
+    #[allow(clippy::zombie_processes)] // reaped by wait4 below
     let child = command()
         .args(args)
         .stdout(std::process::Stdio::null())
