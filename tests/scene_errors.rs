@@ -162,9 +162,13 @@ fn a_duplicate_key_is_named() {
         &edit("mass_kg = 103.5", "mass_kg = 103.5\nmass_kg = 1"),
         &["line 9", "duplicate key `mass_kg`"],
     );
+}
+
+#[test]
+fn spin_correction_is_a_boolean() {
     rejects(
         &format!("{GOOD}\n[engine]\nspin_correction = 1\n"),
-        &["invalid type", "expected a boolean"],
+        &["engine.spin_correction: expected true or false, found the integer 1"],
     );
 }
 
