@@ -141,8 +141,8 @@ fn too_many_obstacles_or_frequency_points_are_refused() {
     refused(&out, &["--points 1000000", "at most 100000"]);
 }
 
-/// The envelope indexes its shapes along the road: the linear model over 10 000 bumps (the
-/// most a scene may hold) finishes well inside the limit, where 1e5 bumps once took minutes.
+/// The road is indexed along its length: the linear model over 10 000 bumps (the most a scene
+/// may hold) finishes well inside the limit, where 1e5 bumps once took minutes.
 #[test]
 fn ten_thousand_bumps_finish() {
     let bumps: String = (0..10_000)
@@ -160,6 +160,11 @@ fn ten_thousand_bumps_finish() {
     // Bumps every 2 m at 20 m/s: a 10 Hz input, far above the body modes; the car moves.
     let peak = v["peak_heave_m"].as_f64().unwrap();
     assert!(peak.is_finite() && peak.abs() > 1e-4, "{peak}");
+    // The engine over the first 2 s of them: its lift-off gauge looks up the road near the
+    // wheel, where it once summed all 10 000 shapes 65 times a step (6 s for these 2 s).
+    let scene = scene.replacen("duration_s = 1000.0", "duration_s = 2.0", 1);
+    let v = json(&on_scene("run", &scene, &["--json"]));
+    assert!(v["peak_heave_m"].as_f64().unwrap().abs() > 1e-4);
 }
 
 /// A wheel of 1 µg: the contact cannot hold it against the suspension, and it used to fall

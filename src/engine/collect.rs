@@ -1,7 +1,8 @@
 //! The collector: samples into an [`EngineRun`]'s columns, contact-free stretches into
 //! [`LiftOff`] intervals.
 
-use super::{ground, EngineRun, LiftOff, Sample, WheelSample};
+use super::ground::GapGauge;
+use super::{EngineRun, LiftOff, Sample, WheelSample};
 use crate::road::Road;
 use crate::scene::Scene;
 use crate::vehicle::AxleId;
@@ -52,7 +53,7 @@ fn close(closed: &mut Vec<LiftOff>, l: LiftOff, timestep_s: f64) {
 /// Collects samples into columns and lift-off intervals.
 pub(super) struct Collector {
     run: EngineRun,
-    road: Road,
+    gauge: GapGauge,
     radius_m: [f64; 2],
     open: [Option<LiftOff>; 2],
     closed: [Vec<LiftOff>; 2],
@@ -77,7 +78,7 @@ impl Collector {
         let tyres = scene.vehicle.has_tyres();
         Collector {
             run: EngineRun::with_capacity(tyres, if all { steps + 1 } else { 0 }),
-            road,
+            gauge: GapGauge::new(&road),
             radius_m: [
                 scene.vehicle.front.wheel_radius_m,
                 scene.vehicle.rear.wheel_radius_m,
@@ -116,7 +117,7 @@ impl Collector {
                 close(&mut self.closed[i], l, self.timestep_s);
             }
         } else {
-            let gap = ground::gap_m(&self.road, w.x_m, w.y_m, self.radius_m[i]).max(0.0);
+            let gap = self.gauge.gap_m(w.x_m, w.y_m, self.radius_m[i]).max(0.0);
             let l = self.open[i].get_or_insert(LiftOff {
                 wheel: axle,
                 start_s: t_s,

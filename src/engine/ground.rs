@@ -16,6 +16,7 @@
 //! A smooth profile that overlaps a step or a pothole stands on the level at its start; the
 //! scenes do not combine them.
 
+use crate::road::surface::Surface;
 use crate::road::{Road, Shape};
 use crate::scene::Scene;
 use rapier3d::prelude::*;
@@ -241,33 +242,61 @@ fn log_collider(road: &Road, shape: &Shape, friction: f32) -> Option<Collider> {
     )
 }
 
-/// Shortest distance, m, between a wheel (circle of `radius_m` centred at world (`x_m`, `y_m`))
-/// and the road surface: the level and profiles sampled across the wheel's width, and each log
-/// as its circle. Negative when they overlap.
-pub fn gap_m(road: &Road, x_m: f64, y_m: f64, radius_m: f64) -> f64 {
-    const SAMPLES: usize = 64;
-    let mut gap = f64::INFINITY;
-    let span = 1.5 * radius_m;
-    for i in 0..=SAMPLES {
-        let s = x_m - span + 2.0 * span * i as f64 / SAMPLES as f64;
-        let h = profile_m(road, s);
-        let d = if h >= y_m {
-            -(h - y_m) - radius_m
-        } else {
-            ((s - x_m).powi(2) + (y_m - h).powi(2)).sqrt() - radius_m
-        };
-        gap = gap.min(d);
+/// The road as the lift-off check measures a wheel's gap to it: the surface indexed along the
+/// road, and each log's centre, radius and the height of its axis, sorted along the road.
+pub(super) struct GapGauge {
+    surface: Surface,
+    /// (centre along the road m, radius m, axis height m).
+    logs: Vec<(f64, f64, f64)>,
+    max_log_radius_m: f64,
+}
+
+impl GapGauge {
+    pub(super) fn new(road: &Road) -> GapGauge {
+        let mut logs: Vec<(f64, f64, f64)> = road
+            .shapes
+            .iter()
+            .filter_map(|shape| match *shape {
+                Shape::Circle {
+                    centre_s_m,
+                    radius_m,
+                } => Some((centre_s_m, radius_m, level_m(road, centre_s_m) + radius_m)),
+                _ => None,
+            })
+            .collect();
+        logs.sort_by(|a, b| a.0.total_cmp(&b.0));
+        GapGauge {
+            surface: Surface::new(road),
+            max_log_radius_m: logs.iter().fold(0.0, |m, l| f64::max(m, l.1)),
+            logs,
+        }
     }
-    for shape in &road.shapes {
-        if let Shape::Circle {
-            centre_s_m,
-            radius_m: r_log,
-        } = *shape
+
+    /// Shortest distance, m, between a wheel (circle of `radius_m` centred at world (`x_m`,
+    /// `y_m`)) and the road surface: the level and profiles sampled across the wheel's width,
+    /// and each log as its circle. Negative when they overlap.
+    pub(super) fn gap_m(&mut self, x_m: f64, y_m: f64, radius_m: f64) -> f64 {
+        const SAMPLES: usize = 64;
+        let mut gap = f64::INFINITY;
+        let span = 1.5 * radius_m;
+        for i in 0..=SAMPLES {
+            let s = x_m - span + 2.0 * span * i as f64 / SAMPLES as f64;
+            let h = self.surface.profile_m(s);
+            let d = if h >= y_m {
+                -(h - y_m) - radius_m
+            } else {
+                ((s - x_m).powi(2) + (y_m - h).powi(2)).sqrt() - radius_m
+            };
+            gap = gap.min(d);
+        }
+        // Only a log whose centre is within gap + r + R along the road can be nearer.
+        let reach = gap + radius_m + self.max_log_radius_m;
+        let first = self.logs.partition_point(|l| l.0 < x_m - reach);
+        for &(centre_s_m, r_log, cy) in self.logs[first..].iter().take_while(|l| l.0 <= x_m + reach)
         {
-            let cy = level_m(road, centre_s_m) + r_log;
             let d = ((x_m - centre_s_m).powi(2) + (y_m - cy).powi(2)).sqrt() - r_log - radius_m;
             gap = gap.min(d);
         }
+        gap
     }
-    gap
 }

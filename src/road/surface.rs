@@ -36,17 +36,27 @@ impl Surface {
         }
     }
 
-    /// Surface height at `s_m`, m: what [`Road::height_m`] gives, to the bit.
-    pub(crate) fn height_m(&mut self, s_m: f64) -> f64 {
+    /// Brings the window of shapes at hand to cover `s_m`.
+    fn cover(&mut self, s_m: f64) {
         if !(self.window.0..=self.window.1).contains(&s_m) {
             let (lo, hi) = (s_m - WINDOW_M, s_m + WINDOW_M);
             self.near_profile = self.profile.contributing(lo, hi);
             self.near_solids = self.solids.overlapping(lo, hi);
             self.window = (lo, hi);
         }
+    }
+
+    /// Height of the profile alone (every shape but the logs) at `s_m`, m.
+    pub(crate) fn profile_m(&mut self, s_m: f64) -> f64 {
+        self.cover(s_m);
         let shapes = self.profile.shapes();
         let profile = self.near_profile.iter().map(|&i| shapes[i].height_m(s_m));
-        let profile = profile.fold(0.0, |sum, h| sum + h);
+        profile.fold(0.0, |sum, h| sum + h)
+    }
+
+    /// Surface height at `s_m`, m: what [`Road::height_m`] gives, to the bit.
+    pub(crate) fn height_m(&mut self, s_m: f64) -> f64 {
+        let profile = self.profile_m(s_m);
         let solids = self.solids.shapes();
         let in_extent = |&&i: &&usize| {
             let (a, b) = solids[i].extent_s_m();
