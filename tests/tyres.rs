@@ -14,7 +14,8 @@ use common::{halfcar, json, ok, parse_csv, rel, scene_arg, scene_path, scene_tex
 use halfcar::compare::{compare, CompareOptions};
 use halfcar::engine::{self, EngineRun};
 use halfcar::linear::response::respond;
-use halfcar::linear::{modes, validity, Mode, ModeKind};
+use halfcar::linear::summary::ResponseSummary;
+use halfcar::linear::{modes, Mode, ModeKind};
 use halfcar::series::{first_crossing_below_s, nrmse};
 use halfcar::vehicle::AxleId;
 use halfcar::{Scene, Vehicle};
@@ -308,7 +309,7 @@ fn on_a_gentle_bump_the_engine_follows_the_4dof_linear_model() {
         // inertia, which the linear model does not have.
         let f = &c.engine.wheel(axle).tyre_force_n;
         let engine_min = f.iter().fold(f64::INFINITY, |m, v| m.min(*v));
-        let linear_min = validity::min_tyre_force_n(&c.linear, s.vehicle(), axle);
+        let linear_min = ResponseSummary::of(&c.linear, s.vehicle()).min_tyre_force_n(axle);
         eprintln!("gentle bump, {axle:?} tyre force minimum: engine {engine_min:.1} N, linear {linear_min:.1} N");
         assert!(
             rel(engine_min, linear_min) < 0.03,

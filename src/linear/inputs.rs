@@ -6,7 +6,7 @@
 //! radius rolling over the surface ([`Envelope`]), since the tyre's deflection is the model's
 //! own state.
 
-use super::response::ResponseError;
+use super::error::ResponseError;
 use super::stepper::InputSample;
 use crate::road::envelope::Envelope;
 use crate::scene::{Obstacle, Scene};

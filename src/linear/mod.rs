@@ -13,6 +13,7 @@
 
 mod dims;
 pub mod discrete;
+mod error;
 pub mod frf;
 pub mod inputs;
 pub mod model;
@@ -23,23 +24,7 @@ pub mod summary;
 pub mod validity;
 
 pub use discrete::{Discretization, Discretization4};
+pub use error::LinearError;
 
-/// The linear model of a car could not be solved: its matrices are not those of a vehicle
-/// (the scene's plausibility bounds keep every scene clear of this).
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum LinearError {
-    /// An eigenvalue solver did not converge, or its matrix is not finite.
-    #[error("the {what} did not converge: the car's masses and stiffnesses give no modes")]
-    Eigen {
-        /// Which problem: the undamped modes or the damped ones.
-        what: &'static str,
-    },
-    /// The state matrix times the timestep is not finite or too large to exponentiate.
-    #[error("the state matrix times the timestep {timestep_s} s cannot be exponentiated: a mode is far faster than the step")]
-    Exponential {
-        /// The timestep, s.
-        timestep_s: f64,
-    },
-}
 pub use model::{Matrices, Matrices4};
 pub use modes::{modes, Mode, ModeKind};

@@ -8,50 +8,15 @@
 
 use super::inputs::RoadSampler;
 use super::summary::ResponseSummary;
-use super::LinearError;
 use crate::output::Table;
-use crate::road::envelope::EnvelopeError;
 use crate::scene::{InitialState, Scene};
 use crate::series::peak_signed;
 use crate::vehicle::{AxleId, Vehicle};
 
 pub use super::discrete::{DiscreteModel, Discretization, Discretization4};
+pub use super::error::ResponseError;
 pub use super::inputs::{pulse_at, road_inputs, WheelInputs};
 pub use super::stepper::{InputSample, LinearSample, LinearStepper, LinearWheel};
-
-/// An error of [`simulate`].
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum ResponseError {
-    /// The timestep is not positive and finite.
-    #[error("timestep {0} s: it must be a positive finite number")]
-    BadTimestep(f64),
-    /// The input columns differ in length or are empty.
-    #[error("wheel inputs need equally long, non-empty columns (t_s {t}, front_m {front}, rear_m {rear}, front_rate_m_s {front_rate}, rear_rate_m_s {rear_rate})")]
-    InputLength {
-        /// Length of `t_s`.
-        t: usize,
-        /// Length of `front_m`.
-        front: usize,
-        /// Length of `rear_m`.
-        rear: usize,
-        /// Length of `front_rate_m_s`.
-        front_rate: usize,
-        /// Length of `rear_rate_m_s`.
-        rear_rate: usize,
-    },
-    /// An input sample is NaN or infinite.
-    #[error("wheel input sample {index} is not finite")]
-    NotFinite {
-        /// Sample index.
-        index: usize,
-    },
-    /// The road's envelope could not be built.
-    #[error(transparent)]
-    Road(#[from] EnvelopeError),
-    /// The model could not be discretized.
-    #[error(transparent)]
-    Linear(#[from] LinearError),
-}
 
 /// The time response: one value per input sample in every column. The tyre columns are
 /// empty for the paper's rigid-wheel car.

@@ -1,6 +1,7 @@
 //! The summary of a linear response kept sample by sample: peaks, settling and the tyre
 //! extremes and warnings, whatever the response's length.
 
+use super::response::LinearResponse;
 use super::stepper::LinearSample;
 use super::validity::TyreWatch;
 use crate::series::running::{BodyTrace, Peak};
@@ -41,6 +42,15 @@ impl ResponseSummary {
             lowest_force_n: [f64::INFINITY; 2],
             largest_tyre_deflection_m: [f64::NEG_INFINITY; 2],
         }
+    }
+
+    /// The summary of a whole response of `v`.
+    pub fn of(r: &LinearResponse, v: &Vehicle) -> ResponseSummary {
+        let mut summary = ResponseSummary::new(v);
+        for k in 0..r.len() {
+            summary.push(&r.sample(k));
+        }
+        summary
     }
 
     /// Takes a sample.

@@ -2,9 +2,7 @@
 //! below zero (the tyre would have to pull on the road: in reality the wheel leaves it) and
 //! a tyre deflection beyond the rim strike (the rim would hit the road).
 
-use super::response::LinearResponse;
 use super::stepper::LinearSample;
-use super::summary::ResponseSummary;
 use crate::series::running::Intervals;
 use crate::vehicle::{AxleId, Vehicle};
 use serde::Serialize;
@@ -127,14 +125,4 @@ pub fn reasons(pulls: &[TyreInterval], strikes: &[TyreInterval], v: &Vehicle) ->
         )
     });
     pull.chain(strike).collect()
-}
-
-/// The smallest force of an axle's tyre on the road over the response, N
-/// ([`ResponseSummary::min_tyre_force_n`]).
-pub fn min_tyre_force_n(r: &LinearResponse, v: &Vehicle, axle: AxleId) -> f64 {
-    let mut summary = ResponseSummary::new(v);
-    for k in 0..r.len() {
-        summary.push(&r.sample(k));
-    }
-    summary.min_tyre_force_n(axle)
 }
