@@ -4,7 +4,8 @@
 use super::UsageError;
 use anyhow::{Context, Result};
 use halfcar::linear::frf;
-use halfcar::linear::response::{respond_streamed, LinearResponse};
+use halfcar::linear::response::LinearResponse;
+use halfcar::linear::stream::respond_streamed;
 use halfcar::output::CsvStream;
 use halfcar::AxleId;
 use halfcar::Scene;

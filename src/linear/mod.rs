@@ -9,6 +9,7 @@
 //! - [`response`]: the time response to road inputs ([`inputs`]) and its outputs;
 //! - [`frf`]: frequency response with the wheelbase delay;
 //! - [`summary`]: a response's peaks, settling and tyre extremes, kept as it is stepped;
+//! - [`stream`]: a scene's response made a block at a time, only its summary kept;
 //! - [`validity`]: where the model with tyres predicts its own invalidity.
 
 mod dims;
@@ -20,6 +21,7 @@ pub mod model;
 pub mod modes;
 pub mod response;
 pub mod stepper;
+pub mod stream;
 pub mod summary;
 pub mod validity;
 
