@@ -4,8 +4,9 @@
 //! Ride (vertical) dynamics of a vehicle modelled as a half car: one sprung body that heaves
 //! and pitches on a front and a rear suspension. Two models of the same car:
 //!
-//! - [`linear`]: the analytic 2-DOF model of Matos et al. (CILAMCE 2020): modes, damping,
-//!   exact time response and frequency response;
+//! - [`linear`]: the analytic model: the paper's 2-DOF car (Matos et al., CILAMCE 2020) and
+//!   the 4-DOF car with unsprung masses and tyres: modes, damping, exact time response and
+//!   frequency response;
 //! - [`engine`]: the car in the Rapier physics engine, wheels rolling over obstacle colliders.
 //!
 //! [`compare`] runs a scene through both and says where the linear model holds.
