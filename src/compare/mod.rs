@@ -94,12 +94,7 @@ pub fn compare_run(
 ) -> Result<Comparison, CompareError> {
     let dt = scene.run.timestep_s;
     let envelope_inputs = road_inputs(scene)?;
-    let measured = WheelInputs::from_heights(
-        dt,
-        engine.wheel(AxleId::Front).rise_m.clone(),
-        engine.wheel(AxleId::Rear).rise_m.clone(),
-    );
-    let linear_measured = simulate(&scene.vehicle, &measured, &scene.initial, dt)?;
+    let linear_measured = measured_response(scene, &engine)?;
     let mut stepper =
         LinearStepper::new(&scene.vehicle, dt, &scene.initial).map_err(ResponseError::from)?;
     let tyres = stepper.has_tyres();
@@ -207,17 +202,7 @@ pub fn compare_kept(
 ) -> Result<Comparison, CompareError> {
     let (engine, metrics, kept) = side_by_side(scene, options, true, observer)?;
     let (linear, envelope_inputs) = kept.unwrap_or_default();
-    let measured = WheelInputs::from_heights(
-        scene.run.timestep_s,
-        engine.wheel(AxleId::Front).rise_m.clone(),
-        engine.wheel(AxleId::Rear).rise_m.clone(),
-    );
-    let linear_measured = simulate(
-        &scene.vehicle,
-        &measured,
-        &scene.initial,
-        scene.run.timestep_s,
-    )?;
+    let linear_measured = measured_response(scene, &engine)?;
     Ok(Comparison {
         engine,
         envelope_inputs,
@@ -225,6 +210,17 @@ pub fn compare_kept(
         linear_measured,
         metrics,
     })
+}
+
+/// The linear model driven by the wheel-centre paths of a whole engine run, every output
+/// (the paths' rates need the samples either side).
+fn measured_response(scene: &Scene, engine: &EngineRun) -> Result<LinearResponse, ResponseError> {
+    let paths = WheelInputs::from_heights(
+        scene.run.timestep_s,
+        engine.wheel(AxleId::Front).rise_m.clone(),
+        engine.wheel(AxleId::Rear).rise_m.clone(),
+    );
+    simulate(&scene.vehicle, &paths, &scene.initial, scene.run.timestep_s)
 }
 
 /// The envelope prediction and its inputs, kept whole.
