@@ -153,3 +153,75 @@ fn the_validator_rejects_what_foxglove_would() {
     });
     assert!(!scene.is_valid(&bad));
 }
+
+/// Records `scenes/NAME` with `compare --record` through the CLI; returns the file's bytes.
+fn shipped_recording(name: &str) -> Vec<u8> {
+    let dir = tempfile::tempdir().unwrap();
+    let target = dir.path().join("r.mcap");
+    let scene = format!("{}/scenes/{name}", env!("CARGO_MANIFEST_DIR"));
+    let out = Command::new(env!("CARGO_BIN_EXE_halfcar"))
+        .args(["compare", &scene, "--record", target.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    std::fs::read(target).unwrap()
+}
+
+/// The dotted paths of every number in `v` that `schema` does not describe.
+fn undescribed(v: &Value, schema: &Value, at: &str, out: &mut Vec<String>) {
+    match v {
+        Value::Object(o) => {
+            for (k, x) in o {
+                let path = format!("{at}.{k}");
+                match schema["properties"].get(k) {
+                    Some(s) => undescribed(x, s, &path, out),
+                    None => out.push(path),
+                }
+            }
+        }
+        _ => {
+            if schema.get("type").is_none() {
+                out.push(at.to_string());
+            }
+        }
+    }
+}
+
+/// `halfcar.Signals` is this crate's own schema: every `/signals` message of a rigid-wheel
+/// car and of a car with tyres validates against the schema its recording carries, and the
+/// schema describes every field the messages hold.
+#[test]
+fn every_signals_message_validates_against_its_own_schema() {
+    for (what, bytes) in [
+        ("rigid wheel", recording()),
+        ("tyres", shipped_recording("baja-4dof.toml")),
+    ] {
+        let summary = mcap::Summary::read(&bytes).unwrap().unwrap();
+        let schema = summary
+            .schemas
+            .values()
+            .find(|s| s.name == "halfcar.Signals")
+            .unwrap();
+        let schema: Value = serde_json::from_slice(&schema.data).unwrap();
+        let validator = jsonschema::validator_for(&schema).unwrap();
+        let mut n = 0;
+        for m in mcap::MessageStream::new(&bytes).unwrap() {
+            let m = m.unwrap();
+            if m.channel.topic != "/signals" {
+                continue;
+            }
+            let v: Value = serde_json::from_slice(&m.data).unwrap();
+            let errors: Vec<String> = validator.iter_errors(&v).map(|e| e.to_string()).collect();
+            assert!(errors.is_empty(), "{what} at {} ns: {errors:?}", m.log_time);
+            let mut missing = Vec::new();
+            undescribed(&v, &schema, "", &mut missing);
+            assert!(missing.is_empty(), "{what}: not in the schema: {missing:?}");
+            n += 1;
+        }
+        assert!(n > 100, "{what}: {n} messages");
+    }
+}

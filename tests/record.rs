@@ -4,11 +4,14 @@
 
 mod common;
 
-use common::{diverging_log, files_in, halfcar, json, ok, stderr, temp_scene, SHORT_LOG};
+use common::{
+    diverging_log, files_in, halfcar, json, ok, parse_csv, scene_arg, scene_text, stderr,
+    temp_scene, SHORT_LOG,
+};
 use halfcar::engine;
 use halfcar::record::{
-    LinearPoint, RecordFile, RecordOptions, Recorder, FRAME_CHASSIS, FRAME_WORLD, TOPIC_CAR,
-    TOPIC_ROAD, TOPIC_SIGNALS, TOPIC_TF,
+    LinearPoint, RecordFile, RecordOptions, Recorder, FRAME_CHASSIS, FRAME_HUBS, FRAME_WHEELS,
+    FRAME_WORLD, TOPIC_CAR, TOPIC_ROAD, TOPIC_SIGNALS, TOPIC_TF,
 };
 use halfcar::Scene;
 use serde_json::Value;
@@ -36,6 +39,7 @@ fn record(text: &str, rate_hz: f64, linear: bool) -> (Vec<u8>, engine::EngineRun
         let l = linear.then_some(LinearPoint {
             heave_m: 0.5 * s.heave_m,
             pitch_rad: -s.pitch_rad,
+            tyres: None,
         });
         rec.observe(s, l)
     })
@@ -577,22 +581,34 @@ fn the_layout_shows_the_recorded_topics_and_fields() {
     for topic in three_d[0]["topics"].as_object().unwrap().keys() {
         assert!([TOPIC_ROAD, TOPIC_CAR].contains(&topic.as_str()), "{topic}");
     }
-    // Every plotted path exists in a recorded (compare-style) signals message.
+    // Every plotted path exists in a recorded (compare-style) signals message of a car with
+    // tyres; all but the tyre panels' in a rigid-wheel car's too.
     let (bytes, _) = record(SHORT_LOG, 100.0, true);
     let all = messages(&bytes);
-    let signal = &on(&all, TOPIC_SIGNALS)[1].2;
+    let rigid = &on(&all, TOPIC_SIGNALS)[1].2;
+    let (bytes, _) = record_compare(&scene_text("baja-4dof.toml"));
+    let all = messages(&bytes);
+    let tyred = &on(&all, TOPIC_SIGNALS)[1].2;
     let mut plotted = Vec::new();
     for (_, panel) in panels.iter().filter(|(k, _)| k.starts_with("Plot!")) {
         for p in panel["paths"].as_array().unwrap() {
             let value = p["value"].as_str().unwrap();
             let field = value.strip_prefix("/signals.").expect("a /signals path");
-            let v = field.split('.').fold(signal, |v, key| &v[key]);
-            assert!(v.is_number(), "{value} is not a number in {signal}");
+            let at = |signal: &Value| field.split('.').fold(signal, |v, key| &v[key]).clone();
+            assert!(at(tyred).is_number(), "{value} is not a number in {tyred}");
+            let tyre_field = TYRE_FIELDS.iter().any(|k| field.ends_with(k));
+            assert_eq!(at(rigid).is_number(), !tyre_field, "{value} in {rigid}");
             plotted.push(field.to_string());
         }
     }
-    assert!(plotted.contains(&"heave_m".to_string()));
-    assert!(plotted.contains(&"pitch_rad".to_string()));
+    for field in [
+        "heave_m",
+        "pitch_rad",
+        "front.tyre_force_n",
+        "linear.rear.tyre_force_n",
+    ] {
+        assert!(plotted.contains(&field.to_string()), "{field}");
+    }
     // Keys where Foxglove reads them: the frames' look under `scene.transforms` (the
     // top-level `transforms` is per frame id), a plot's title as `foxglovePanelTitle`.
     let scene_tf = &three_d[0]["scene"]["transforms"];
@@ -603,7 +619,15 @@ fn the_layout_shows_the_recorded_topics_and_fields() {
     );
     for frame in three_d[0]["transforms"].as_object().unwrap().keys() {
         assert!(
-            [FRAME_WORLD, FRAME_CHASSIS, "front_wheel", "rear_wheel"].contains(&frame.as_str()),
+            [
+                FRAME_WORLD,
+                FRAME_CHASSIS,
+                "front_wheel",
+                "rear_wheel",
+                "front_hub",
+                "rear_hub"
+            ]
+            .contains(&frame.as_str()),
             "{frame} is not a frame"
         );
     }
@@ -646,4 +670,319 @@ fn compare_style_recording_carries_the_real_linear_response() {
         n += 1;
     }
     assert_eq!(n, 101);
+}
+
+/// The fields a car with tyres adds to each wheel's signals.
+const TYRE_FIELDS: [&str; 3] = ["hub_rise_m", "tyre_deflection_m", "tyre_force_n"];
+
+/// Records a scene with the real linear response beside it (as `compare --record` does);
+/// returns the bytes and the engine's run.
+fn record_compare(text: &str) -> (Vec<u8>, engine::EngineRun) {
+    let scene = scene(text);
+    let linear = halfcar::linear::response::respond(&scene).unwrap();
+    let dt_s = scene.run().timestep_s;
+    let mut rec = Recorder::new(Cursor::new(Vec::new()), &scene, &options(100.0, text)).unwrap();
+    let run = engine::run_observed(&scene, &mut |s| {
+        rec.observe(s, LinearPoint::at(&linear, s.t_s, dt_s))
+    })
+    .unwrap();
+    let (cursor, stats) = rec.finish().unwrap();
+    // Per sample: the signals and five transforms (chassis, two tread rings, two hubs).
+    assert_eq!(stats.messages, 6 * stats.samples + 2);
+    (cursor.into_inner(), run)
+}
+
+/// The JSON schema of `halfcar.Signals` a recording carries.
+fn signals_schema(bytes: &[u8]) -> Value {
+    let summary = mcap::Summary::read(bytes).unwrap().unwrap();
+    let s = summary
+        .schemas
+        .values()
+        .find(|s| s.name == "halfcar.Signals")
+        .unwrap();
+    serde_json::from_slice(&s.data).unwrap()
+}
+
+/// `scenes/baja-4dof.toml` (8 / 11 kg unsprung on 60 kN/m tyres over the 40 cm log at
+/// 20 km/h): every recorded tyre signal is the engine's own sample, the linear model's its own
+/// response, and the tyre starts at its static deflection, load / k_t.
+#[test]
+fn a_car_with_tyres_records_its_hubs_and_tyres() {
+    let text = scene_text("baja-4dof.toml");
+    let (bytes, run) = record_compare(&text);
+    let s = scene(&text);
+    let linear = halfcar::linear::response::respond(&s).unwrap();
+    let texts = messages_text(&bytes);
+    let signals: Vec<&String> = texts
+        .iter()
+        .filter(|m| m.0 == TOPIC_SIGNALS)
+        .map(|m| &m.2)
+        .collect();
+    assert_eq!(signals.len(), 126, "1.25 s at 100 Hz");
+    for (k, text) in signals.iter().enumerate() {
+        let i = 10 * k;
+        for (w, name) in ["front", "rear"].into_iter().enumerate() {
+            let e = |key: &str| exact(text, &[name, key]);
+            let col = &run.wheels[w];
+            assert_eq!(e("hub_rise_m"), col.hub_rise_m[i], "{name} at {i}");
+            assert_eq!(e("tyre_deflection_m"), col.tyre_deflection_m[i]);
+            assert_eq!(e("tyre_force_n"), col.tyre_force_n[i]);
+            let l = |key: &str| exact(text, &["linear", name, key]);
+            let axle = halfcar::vehicle::AxleId::BOTH[w];
+            let hub = [&linear.front_hub_m, &linear.rear_hub_m][w];
+            assert_eq!(l("hub_rise_m"), hub[i]);
+            assert_eq!(l("tyre_deflection_m"), linear.tyre_deflection_m(axle)[i]);
+            assert_eq!(l("tyre_force_n"), linear.tyre_force_n(axle)[i]);
+        }
+    }
+    // At rest each tyre carries its static load (axle load and unsprung weight) on k_t:
+    // 9.2759 / 10.7529 mm (docs/models.md measures the engine to 0.05 mm of it).
+    let v = s.vehicle();
+    for (w, name) in ["front", "rear"].into_iter().enumerate() {
+        let axle = halfcar::vehicle::AxleId::BOTH[w];
+        let load_n = v.static_tyre_load_n(axle);
+        let k_t = v.axle(axle).tyre.unwrap().stiffness_n_per_m;
+        let e0 = exact(signals[0], &[name, "tyre_deflection_m"]);
+        assert!((e0 - load_n / k_t).abs() < 5e-5, "{name}: {e0} m");
+        assert_eq!(exact(signals[0], &[name, "tyre_force_n"]), k_t * e0);
+    }
+    // Over the log the recording shows what the linear model cannot do: its front tyre pulls
+    // (force < 0) where the engine's front wheel has left the road (docs/models.md: from
+    // 0.4007 s and 0.398 s).
+    let v450 = signals[45];
+    assert!(
+        exact(v450, &["linear", "front", "tyre_force_n"]) < 0.0,
+        "{v450}"
+    );
+    assert_eq!(exact(v450, &["front", "contact"]), 0.0);
+    assert!(
+        exact(v450, &["front", "tyre_force_n"]) >= -1.0,
+        "the engine's tyre only pushes"
+    );
+}
+
+/// The hub frames lie on the suspension's axis in the chassis frame, at the suspension
+/// deflection, and at the engine's own hub height in the world; each tread ring stands the
+/// tyre deflection above its hub. Tolerances: positions are f32 in the engine (an ulp is
+/// 0.5 µm at 4 m down the road) and the suspension joint holds its locked axis to a few µm
+/// (measured: 3.2 µm at worst), but for the impacts on the log the tyre joint yields by
+/// millimetres across (measured: 2.8 mm at 0.31 s as the front tyre strikes the log's face
+/// at rim strike, 0.21 mm at the next worst sample). The hub's and the ring's heights are
+/// the engine's same f32 numbers, to f64 rounding.
+#[test]
+fn hub_frames_sit_on_the_suspension_and_the_tread_rings_above_them() {
+    let text = scene_text("baja-4dof.toml");
+    let (bytes, run) = record_compare(&text);
+    let s = scene(&text);
+    let v = s.vehicle();
+    let all = messages(&bytes);
+    let tf = on(&all, TOPIC_TF);
+    assert_eq!(tf.len(), 5 * 126);
+    let xyz = |m: &Value| {
+        let t = &m["translation"];
+        [
+            t["x"].as_f64().unwrap(),
+            t["y"].as_f64().unwrap(),
+            t["z"].as_f64().unwrap(),
+        ]
+    };
+    let mut worst = [0.0f64; 3];
+    let mut across = Vec::new();
+    for (k, m) in tf.chunks(5).enumerate() {
+        let i = 10 * k;
+        let ids: Vec<&str> = m
+            .iter()
+            .map(|x| x.2["child_frame_id"].as_str().unwrap())
+            .collect();
+        assert_eq!(
+            ids,
+            [
+                FRAME_CHASSIS,
+                FRAME_WHEELS[0],
+                FRAME_WHEELS[1],
+                FRAME_HUBS[0],
+                FRAME_HUBS[1]
+            ]
+        );
+        let chassis = xyz(&m[0].2);
+        let pitch = run.pitch_rad[i];
+        let (sn, cs) = pitch.sin_cos();
+        for w in 0..2 {
+            let axle = halfcar::vehicle::AxleId::BOTH[w];
+            let a = v.axle(axle);
+            let t = a.tyre.unwrap();
+            let hub_rest_m = a.wheel_radius_m - v.static_tyre_load_n(axle) / t.stiffness_n_per_m;
+            let hub = &m[3 + w].2;
+            assert_eq!(hub["parent_frame_id"], FRAME_CHASSIS);
+            let h = xyz(hub);
+            assert_eq!((h[0], h[1]), (v.axle_x_m(axle), 0.0), "on the axle");
+            // On the suspension axis at the suspension's deflection from the anchor (the hub
+            // at rest, in the chassis frame).
+            let anchor_y_m = hub_rest_m - v.cg_height_m;
+            let deflection_m = run.wheels[w].deflection_m[i];
+            worst[0] = worst[0].max((h[2] - (anchor_y_m + deflection_m)).abs());
+            // Level in the world: the chassis frame's pitch undone.
+            let q = &hub["rotation"];
+            let angle = 2.0 * (-q["y"].as_f64().unwrap()).atan2(q["w"].as_f64().unwrap());
+            assert!((angle + pitch).abs() < 1e-12);
+            // In the world: the engine's hub height.
+            let world_z = chassis[2] + sn * h[0] + cs * h[2];
+            worst[1] = worst[1].max((world_z - (hub_rest_m + run.wheels[w].hub_rise_m[i])).abs());
+            // The tread ring, in the world, the tyre deflection above the hub.
+            let ring = xyz(&m[1 + w].2);
+            let (dx, dz) = (ring[0] - h[0], ring[2] - h[2]);
+            let (world_dx, world_dz) = (cs * dx - sn * dz, sn * dx + cs * dz);
+            worst[2] = worst[2].max((world_dz - run.wheels[w].tyre_deflection_m[i]).abs());
+            across.push(world_dx.abs());
+        }
+    }
+    assert!(
+        worst[0] < 2e-5,
+        "hub off its suspension deflection by {} m",
+        worst[0]
+    );
+    assert!(worst[1] < 1e-9, "hub height off by {} m", worst[1]);
+    assert!(
+        worst[2] < 1e-9,
+        "tread ring height over the hub off by {} m",
+        worst[2]
+    );
+    across.sort_by(f64::total_cmp);
+    let (largest, next) = (across[across.len() - 1], across[across.len() - 2]);
+    assert!(largest < 5e-3, "tread ring {largest} m across its hub");
+    assert!(next < 5e-4, "a second impact sample {next} m across");
+}
+
+#[test]
+fn a_car_with_tyres_draws_each_hubs_rim_inside_its_tyre() {
+    let text = scene_text("baja-4dof.toml");
+    let (bytes, _) = record_compare(&text);
+    let all = messages(&bytes);
+    let car = on(&all, TOPIC_CAR);
+    let entities = car[0].2["entities"].as_array().unwrap();
+    let frames: Vec<&str> = entities
+        .iter()
+        .map(|e| e["frame_id"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        frames,
+        [
+            "chassis",
+            "front_wheel",
+            "rear_wheel",
+            "front_hub",
+            "rear_hub"
+        ]
+    );
+    let diameter = |e: &Value| e["cylinders"][0]["size"]["x"].as_f64().unwrap();
+    // The tyre: 2 × 0.29 m; the rim: 2 × (0.29 − 0.0725) m, the default rim strike at a
+    // quarter of the radius: the rim meets the road when the tyre deflects that far.
+    assert!((diameter(&entities[1]) - 0.58).abs() < 1e-9);
+    for hub in &entities[3..] {
+        assert_eq!(hub["frame_locked"], true);
+        assert!((diameter(hub) - 0.435).abs() < 1e-9, "{}", diameter(hub));
+        let rim_width = hub["cylinders"][0]["size"]["z"].as_f64().unwrap();
+        let tyre_width = entities[1]["cylinders"][0]["size"]["z"].as_f64().unwrap();
+        assert!(rim_width > tyre_width, "the rim shows beside the tyre");
+    }
+    // The schema adds the tyre fields to the rigid wheel's, which keeps every one of its own.
+    let tyred = signals_schema(&bytes);
+    let (rigid_bytes, _) = record(SHORT_LOG, 100.0, true);
+    let rigid = signals_schema(&rigid_bytes);
+    for side in ["front", "rear"] {
+        let (r, t) = (
+            &rigid["properties"][side]["properties"],
+            &tyred["properties"][side]["properties"],
+        );
+        for key in r.as_object().unwrap().keys() {
+            assert_eq!(r[key]["type"], t[key]["type"], "{side}.{key}");
+        }
+        for key in TYRE_FIELDS {
+            assert!(
+                r.get(key).is_none() && t[key]["type"] == "number",
+                "{side}.{key}"
+            );
+            assert_eq!(
+                tyred["properties"]["linear"]["properties"][side]["properties"][key]["type"],
+                "number"
+            );
+        }
+    }
+    for key in rigid["properties"].as_object().unwrap().keys() {
+        assert!(tyred["properties"].get(key).is_some(), "{key}");
+    }
+}
+
+/// A rigid-wheel car adds nothing: no hub frames or entities, no tyre fields.
+#[test]
+fn a_rigid_wheel_car_records_no_tyre_fields() {
+    let (bytes, _) = record(SHORT_LOG, 100.0, true);
+    for (topic, _, text) in messages_text(&bytes) {
+        for key in TYRE_FIELDS {
+            assert!(!text.contains(key), "{topic}: {key} in {text}");
+        }
+        assert!(!text.contains("_hub"), "{topic}: a hub in {text}");
+    }
+}
+
+/// Through the CLI: `run --record --csv` records each tyre value the CSV holds for the same
+/// sample, and `compare --record` the linear tyre force `linear --csv` prints.
+#[test]
+fn cli_records_the_tyres_of_the_4dof_scene() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = scene_arg("baja-4dof.toml");
+    let path = |name: &str| dir.path().join(name).to_str().unwrap().to_string();
+    ok(&halfcar(&[
+        "run",
+        &scene,
+        "--record",
+        &path("run.mcap"),
+        "--csv",
+        &path("run.csv"),
+    ]));
+    ok(&halfcar(&[
+        "compare",
+        &scene,
+        "--record",
+        &path("compare.mcap"),
+    ]));
+    ok(&halfcar(&["linear", &scene, "--csv", &path("linear.csv")]));
+    let column = |csv: &str, name: &str| {
+        let (header, rows) = parse_csv(&std::fs::read_to_string(path(csv)).unwrap());
+        let c = header
+            .iter()
+            .position(|h| h == name)
+            .unwrap_or_else(|| panic!("{name}"));
+        rows.iter().map(|r| r[c]).collect::<Vec<f64>>()
+    };
+    for (file, from_csv, prefix) in [
+        ("run.mcap", "run.csv", None),
+        ("compare.mcap", "linear.csv", Some("linear")),
+    ] {
+        let bytes = std::fs::read(path(file)).unwrap();
+        let texts: Vec<String> = messages_text(&bytes)
+            .into_iter()
+            .filter(|m| m.0 == TOPIC_SIGNALS)
+            .map(|m| m.2)
+            .collect();
+        assert_eq!(texts.len(), 126);
+        for side in ["front", "rear"] {
+            let keys: &[&str] = if prefix.is_some() {
+                &["tyre_force_n", "tyre_deflection_m"]
+            } else {
+                &TYRE_FIELDS
+            };
+            for key in keys {
+                let want = column(from_csv, &format!("{side}_{key}"));
+                for (k, text) in texts.iter().enumerate() {
+                    let path: Vec<&str> = prefix.into_iter().chain([side, key]).collect();
+                    assert_eq!(
+                        exact(text, &path),
+                        want[10 * k],
+                        "{file} {side}.{key} at {k}"
+                    );
+                }
+            }
+        }
+    }
 }

@@ -184,6 +184,29 @@ pub struct WheelSignals {
     pub contact: u8,
     /// Normal contact force, N.
     pub normal_force_n: f64,
+    /// Hub (wheel-centre) rise from rest, m; a car with tyres only (absent for a rigid wheel,
+    /// whose hub is its `rise_m`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub hub_rise_m: Option<f64>,
+    /// Tyre deflection, m, positive compressed: the tread ring's height over the hub, the
+    /// static load's deflection at rest; a car with tyres only.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tyre_deflection_m: Option<f64>,
+    /// The tyre's spring-damper force on the hub, N, positive pushing it up (the static load
+    /// at rest); a car with tyres only.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tyre_force_n: Option<f64>,
+}
+
+/// The linear model's tyre of one axle at the same time (a car with tyres).
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct LinearWheelSignals {
+    /// Hub (wheel-centre) height from static equilibrium, m.
+    pub hub_rise_m: f64,
+    /// Tyre deflection, m, positive compressed (the static deflection included).
+    pub tyre_deflection_m: f64,
+    /// Tyre force on the road, N, the static load included; below 0 the linear tyre pulls.
+    pub tyre_force_n: f64,
 }
 
 /// The linear model's prediction at the same time.
@@ -197,6 +220,12 @@ pub struct LinearSignals {
     pub heave_difference_m: f64,
     /// Engine pitch minus linear pitch, rad.
     pub pitch_difference_rad: f64,
+    /// The front tyre (a car with tyres only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub front: Option<LinearWheelSignals>,
+    /// The rear tyre (a car with tyres only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub rear: Option<LinearWheelSignals>,
 }
 
 /// `halfcar.Signals`: the plotted values of one recorded sample.
@@ -247,9 +276,11 @@ pub const FRAME_TRANSFORM_SCHEMA: &str = include_str!("../../foxglove/schemas/Fr
 /// `schemas/jsonschema/SceneUpdate.json` (MIT; `foxglove/schemas/LICENSE`).
 pub const SCENE_UPDATE_SCHEMA: &str = include_str!("../../foxglove/schemas/SceneUpdate.json");
 
-/// JSON schema of `halfcar.Signals`.
-pub fn signals_schema() -> Value {
-    let wheel = json!({
+/// JSON schema of `halfcar.Signals`. With `tyres` (a car with tyres) it adds, per wheel, the
+/// hub and tyre fields, and the linear model's per tyre; a rigid-wheel car's schema is
+/// the first version's, unchanged.
+pub fn signals_schema(tyres: bool) -> Value {
+    let mut wheel = json!({
         "type": "object",
         "properties": {
             "rise_m": {"type": "number", "description": "Wheel-centre rise from rest, m"},
@@ -259,6 +290,37 @@ pub fn signals_schema() -> Value {
             "normal_force_n": {"type": "number", "description": "Normal contact force, N"}
         }
     });
+    let mut linear = json!({
+        "type": "object",
+        "description": "The linear model at the same time (compare only)",
+        "properties": {
+            "heave_m": {"type": "number"},
+            "pitch_rad": {"type": "number"},
+            "heave_difference_m": {"type": "number", "description": "Engine minus linear"},
+            "pitch_difference_rad": {"type": "number", "description": "Engine minus linear"}
+        }
+    });
+    if tyres {
+        let w = wheel["properties"].as_object_mut().expect("an object");
+        w["rise_m"] = json!({"type": "number", "description": "Tread-ring centre rise from rest, m: the road under the tyre while it touches it"});
+        w.insert(
+            "hub_rise_m".into(),
+            json!({"type": "number", "description": "Hub (wheel-centre) rise from rest, m"}),
+        );
+        w.insert("tyre_deflection_m".into(), json!({"type": "number", "description": "Tyre deflection, m, positive compressed (the static deflection at rest)"}));
+        w.insert("tyre_force_n".into(), json!({"type": "number", "description": "Tyre spring-damper force on the hub, N (the static load at rest)"}));
+        let tyre = json!({
+            "type": "object",
+            "properties": {
+                "hub_rise_m": {"type": "number", "description": "Hub height from static equilibrium, m"},
+                "tyre_deflection_m": {"type": "number", "description": "Tyre deflection, m, positive compressed (static included)"},
+                "tyre_force_n": {"type": "number", "description": "Tyre force on the road, N (static included); below 0 the linear tyre pulls"}
+            }
+        });
+        let l = linear["properties"].as_object_mut().expect("an object");
+        l.insert("front".into(), tyre.clone());
+        l.insert("rear".into(), tyre);
+    }
     json!({
         "title": "halfcar.Signals",
         "description": "Ride signals of the half car at one recorded sample (SI units, halfcar axes: y up, pitch positive nose up)",
@@ -274,16 +336,7 @@ pub fn signals_schema() -> Value {
             "drive_torque_nm": {"type": "number"},
             "front": wheel.clone(),
             "rear": wheel,
-            "linear": {
-                "type": "object",
-                "description": "The linear model at the same time (compare only)",
-                "properties": {
-                    "heave_m": {"type": "number"},
-                    "pitch_rad": {"type": "number"},
-                    "heave_difference_m": {"type": "number", "description": "Engine minus linear"},
-                    "pitch_difference_rad": {"type": "number", "description": "Engine minus linear"}
-                }
-            }
+            "linear": linear
         },
         "required": ["timestamp", "t_s", "heave_m", "pitch_rad", "front", "rear"]
     })

@@ -9,10 +9,10 @@
 //!
 //! | topic | schema | messages |
 //! |---|---|---|
-//! | `/tf` | `foxglove.FrameTransform` | `world → chassis`, `chassis → front_wheel`, `chassis → rear_wheel`, each recorded sample |
-//! | `/signals` | `halfcar.Signals` | heave, pitch, rates, per wheel rise, deflection, force, contact (0/1), normal force; on `compare` the linear prediction (`linear.heave_m`, …) |
+//! | `/tf` | `foxglove.FrameTransform` | `world → chassis`, `chassis → front_wheel`, `chassis → rear_wheel`, each recorded sample; with tyres also `chassis → front_hub`, `chassis → rear_hub` |
+//! | `/signals` | `halfcar.Signals` | heave, pitch, rates, per wheel rise, deflection, force, contact (0/1), normal force, with tyres hub rise, tyre deflection and tyre force; on `compare` the linear prediction (`linear.heave_m`, …, with tyres `linear.front.tyre_force_n`, …) |
 //! | `/scene/road` | `foxglove.SceneUpdate` | once at t = 0: the engine's road colliders (ground boxes, profile triangles, log cylinders), in `world` |
-//! | `/scene/car` | `foxglove.SceneUpdate` | once at t = 0: the body box and the wheels, frame-locked to their frames |
+//! | `/scene/car` | `foxglove.SceneUpdate` | once at t = 0: the body box and the wheels, frame-locked to their frames; with tyres also each hub's rim |
 //!
 //! plus a metadata record `halfcar` with the scene file's text, the tool's version and the
 //! solver settings. Messages are JSON (`json` encoding, `jsonschema` schemas): Foxglove
@@ -31,6 +31,15 @@
 //!
 //! Foxglove's 3D view is z-up; the conversion from halfcar's axes lives in one place, the
 //! `axes` module (Foxglove (x, y, z) = halfcar (x, −z, y)). Signals stay in halfcar's axes.
+//!
+//! ## A car with tyres
+//!
+//! The wheel frames are the tyres' tread rings, which roll on the road and spin; each hub
+//! has a frame of its own on the suspension, level as the engine keeps it, with the rim
+//! (radius: the wheel radius less the rim-strike deflection) drawn in it. The tread ring
+//! stands the tyre deflection above its hub, so the rim sinks into the tyre as it deflects
+//! and touches the road at rim strike. A rigid-wheel car's recording has none of this: its
+//! bytes are those of the first version.
 //!
 //! ## Use
 //!
@@ -78,9 +87,10 @@ pub use messages::{Time, FRAME_TRANSFORM_SCHEMA, SCENE_UPDATE_SCHEMA};
 use crate::engine::Sample;
 use crate::output::{AtomicFile, WriteError};
 use crate::scene::{Drive, Scene, WheelShape};
+use crate::vehicle::AxleId;
 use mcap::records::{MessageHeader, Metadata};
 use mcap::write::{WriteOptions, Writer};
-use messages::{FrameTransform, LinearSignals, Signals, WheelSignals};
+use messages::{FrameTransform, LinearSignals, LinearWheelSignals, Signals, WheelSignals};
 use std::collections::BTreeMap;
 use std::io::{Seek, Write};
 use std::path::{Path, PathBuf};
@@ -91,8 +101,11 @@ pub const DEFAULT_RATE_HZ: f64 = 100.0;
 pub const FRAME_WORLD: &str = "world";
 /// The chassis frame (origin at the CG).
 pub const FRAME_CHASSIS: &str = "chassis";
-/// The wheel frames (origin at the wheel centre), front then rear.
+/// The wheel frames (origin at the wheel centre), front then rear: the rigid wheel, or the
+/// tyre's tread ring.
 pub const FRAME_WHEELS: [&str; 2] = ["front_wheel", "rear_wheel"];
+/// The hub frames of a car with tyres (origin at the hub, on the suspension), front then rear.
+pub const FRAME_HUBS: [&str; 2] = ["front_hub", "rear_hub"];
 /// Topic of the frame transforms.
 pub const TOPIC_TF: &str = "/tf";
 /// Topic of the plotted signals.
@@ -136,6 +149,19 @@ pub struct LinearPoint {
     pub heave_m: f64,
     /// Pitch, rad, positive nose up.
     pub pitch_rad: f64,
+    /// The tyres, front then rear, of a car with tyres; `None` for a rigid wheel.
+    pub tyres: Option<[LinearTyrePoint; 2]>,
+}
+
+/// One tyre of the linear model at a sample's time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinearTyrePoint {
+    /// Hub (wheel-centre) height from static equilibrium, m.
+    pub hub_rise_m: f64,
+    /// Tyre deflection, m, positive compressed (the static deflection included).
+    pub tyre_deflection_m: f64,
+    /// Tyre force on the road, N (the static load included).
+    pub tyre_force_n: f64,
 }
 
 impl LinearPoint {
@@ -152,9 +178,21 @@ impl LinearPoint {
         }
         let k = k as usize;
         let t = *response.t_s.get(k)?;
+        let r = response;
+        let tyre = |hub: &[f64], axle: AxleId| LinearTyrePoint {
+            hub_rise_m: hub[k],
+            tyre_deflection_m: r.tyre_deflection_m(axle)[k],
+            tyre_force_n: r.tyre_force_n(axle)[k],
+        };
         ((t - t_s).abs() <= 0.5 * timestep_s).then(|| LinearPoint {
-            heave_m: response.heave_m[k],
-            pitch_rad: response.pitch_rad[k],
+            heave_m: r.heave_m[k],
+            pitch_rad: r.pitch_rad[k],
+            tyres: r.has_tyres().then(|| {
+                [
+                    tyre(&r.front_hub_m, AxleId::Front),
+                    tyre(&r.rear_hub_m, AxleId::Rear),
+                ]
+            }),
         })
     }
 }
@@ -184,7 +222,8 @@ impl Default for RecordOptions {
 /// What a finished recording holds.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct RecordStats {
-    /// Samples recorded (each gives one `/signals` message and three `/tf` messages).
+    /// Samples recorded (each gives one `/signals` message and three `/tf` messages, five
+    /// with tyres).
     pub samples: u64,
     /// Messages on every channel.
     pub messages: u64,
@@ -208,6 +247,10 @@ struct Channels {
 pub struct Recorder<W: Write + Seek> {
     writer: Writer<W>,
     channels: Channels,
+    /// Whether the car has tyres: hub frames and tyre signals.
+    tyres: bool,
+    /// The axles' x in the chassis frame, front then rear, m.
+    axle_x_m: [f64; 2],
     rate_hz: f64,
     last_tick: Option<u64>,
     sequence: u32,
@@ -265,7 +308,8 @@ impl<W: Write + Seek> Recorder<W> {
             "foxglove.SceneUpdate",
             messages::SCENE_UPDATE_SCHEMA.as_bytes(),
         )?;
-        let signals = serde_json::to_vec(&messages::signals_schema())?;
+        let tyres = scene.vehicle.has_tyres();
+        let signals = serde_json::to_vec(&messages::signals_schema(tyres))?;
         let signals_schema = schema("halfcar.Signals", &signals)?;
         let tf = writer.add_channel(tf_schema, TOPIC_TF, "json", &no_meta)?;
         let signals = writer.add_channel(signals_schema, TOPIC_SIGNALS, "json", &no_meta)?;
@@ -274,6 +318,8 @@ impl<W: Write + Seek> Recorder<W> {
         let mut rec = Recorder {
             writer,
             channels: Channels { tf, signals },
+            tyres,
+            axle_x_m: AxleId::BOTH.map(|a| scene.vehicle.axle_x_m(a)),
             rate_hz,
             last_tick: None,
             sequence: 0,
@@ -319,7 +365,7 @@ impl<W: Write + Seek> Recorder<W> {
         }
     }
 
-    /// Writes one sample: three transforms and the signals.
+    /// Writes one sample: three transforms (five with tyres) and the signals.
     fn record(&mut self, s: &Sample, linear: Option<LinearPoint>) -> Result<(), RecordError> {
         let t_ns = log_time_ns(s.t_s);
         let timestamp = Time::from_ns(t_ns);
@@ -337,26 +383,45 @@ impl<W: Write + Seek> Recorder<W> {
             },
         )?;
         let (sin, cos) = s.chassis_pitch_rad.sin_cos();
-        for (i, w) in s.wheels.iter().enumerate() {
-            // The wheel centre and angle in the chassis frame (halfcar axes), then mapped.
-            let (dx, dy) = (w.x_m - s.chassis_x_m, w.y_m - s.chassis_y_m);
-            let rel = axes::planar_pose(
+        // A world point and angle in the chassis frame (halfcar axes), then mapped.
+        let in_chassis = |x_m: f64, y_m: f64, angle_rad: f64| {
+            let (dx, dy) = (x_m - s.chassis_x_m, y_m - s.chassis_y_m);
+            axes::planar_pose(
                 cos * dx + sin * dy,
                 -sin * dx + cos * dy,
-                w.spin_rad - s.chassis_pitch_rad,
-            );
+                angle_rad - s.chassis_pitch_rad,
+            )
+        };
+        let mut frames = Vec::with_capacity(4);
+        for (i, w) in s.wheels.iter().enumerate() {
+            frames.push((FRAME_WHEELS[i], in_chassis(w.x_m, w.y_m, w.spin_rad)));
+        }
+        if self.tyres {
+            // The hub: at its height in the world (the tyre deflection below its tread ring)
+            // on the suspension's axis, which the joint holds at the axle's x in the chassis
+            // frame; level, as the engine keeps it. (Under an impact the tyre joint yields
+            // by millimetres across: the tread ring, drawn where the engine has it, shows it.)
+            for (i, w) in s.wheels.iter().enumerate() {
+                let x_m = self.axle_x_m[i];
+                let y_m = (w.y_m - w.tyre_deflection_m - s.chassis_y_m - sin * x_m) / cos;
+                let hub = axes::planar_pose(x_m, y_m, -s.chassis_pitch_rad);
+                frames.push((FRAME_HUBS[i], hub));
+            }
+        }
+        for (child_frame_id, rel) in frames {
             self.write(
                 tf,
                 t_ns,
                 &FrameTransform {
                     timestamp,
                     parent_frame_id: FRAME_CHASSIS,
-                    child_frame_id: FRAME_WHEELS[i],
+                    child_frame_id,
                     translation: rel.position,
                     rotation: rel.orientation,
                 },
             )?;
         }
+        let tyres = self.tyres;
         let wheel = |i: usize| {
             let w = &s.wheels[i];
             WheelSignals {
@@ -365,7 +430,17 @@ impl<W: Write + Seek> Recorder<W> {
                 force_n: w.force_n,
                 contact: u8::from(w.in_contact),
                 normal_force_n: w.normal_force_n,
+                hub_rise_m: tyres.then_some(w.hub_rise_m),
+                tyre_deflection_m: tyres.then_some(w.tyre_deflection_m),
+                tyre_force_n: tyres.then_some(w.tyre_force_n),
             }
+        };
+        let linear_tyre = |l: &LinearPoint, i: usize| {
+            l.tyres.map(|t| LinearWheelSignals {
+                hub_rise_m: t[i].hub_rise_m,
+                tyre_deflection_m: t[i].tyre_deflection_m,
+                tyre_force_n: t[i].tyre_force_n,
+            })
         };
         let signals = Signals {
             timestamp,
@@ -383,6 +458,8 @@ impl<W: Write + Seek> Recorder<W> {
                 pitch_rad: l.pitch_rad,
                 heave_difference_m: s.heave_m - l.heave_m,
                 pitch_difference_rad: s.pitch_rad - l.pitch_rad,
+                front: linear_tyre(&l, 0),
+                rear: linear_tyre(&l, 1),
             }),
         };
         self.write(self.channels.signals, t_ns, &signals)?;

@@ -1,9 +1,9 @@
 //! The static 3D entities of a recording: the road drawn from the engine's own colliders, and
-//! the car's body and wheels attached to their moving frames.
+//! the car's body, wheels and (with tyres) hubs attached to their moving frames.
 
 use super::axes::{self, Pose, Quat, Vec3};
 use super::messages::{Color, Cube, Cylinder, KeyValue, SceneEntity, SceneUpdate, TriangleList};
-use super::{FRAME_CHASSIS, FRAME_WHEELS, FRAME_WORLD};
+use super::{FRAME_CHASSIS, FRAME_HUBS, FRAME_WHEELS, FRAME_WORLD};
 use crate::engine::ground;
 use crate::scene::Scene;
 use crate::vehicle::AxleId;
@@ -48,6 +48,15 @@ const TYRE: Color = Color {
     b: 0.10,
     a: 1.0,
 };
+const RIM: Color = Color {
+    r: 0.75,
+    g: 0.77,
+    b: 0.80,
+    a: 1.0,
+};
+/// How far the rim stands proud of each face of the tyre drawn around it, m: enough to be
+/// seen from the side, less than the tread ring's spoke (10 mm), which stays visible.
+const RIM_PROUD_M: f64 = 0.005;
 const SPOKE: Color = Color {
     r: 0.95,
     g: 0.60,
@@ -140,8 +149,31 @@ fn heightfield_strip(hf: &rapier3d::parry::shape::HeightField, pose: Pose) -> Tr
     }
 }
 
+/// A cylinder across the track (its axis along halfcar z) of `radius_m` and `width_m`, at
+/// the frame's origin.
+fn across_track(radius_m: f64, width_m: f64, color: Color) -> Cylinder {
+    // A Rapier-style cylinder along local z (across the track): rotate its local y axis onto
+    // z, i.e. +90° about x, then map the pose to Foxglove.
+    let h = std::f64::consts::FRAC_PI_4;
+    Cylinder {
+        pose: Pose {
+            position: Vec3 {
+                x: 0.0,
+                y: 0.0,
+                z: 0.0,
+            },
+            orientation: axes::orientation(h.sin(), 0.0, 0.0, h.cos()),
+        },
+        size: axes::size(2.0 * radius_m, width_m, 2.0 * radius_m),
+        bottom_scale: 1.0,
+        top_scale: 1.0,
+        color,
+    }
+}
+
 /// The car: the body box in the chassis frame, and each wheel (a tyre cylinder and a spoke
-/// that shows its spin) in its wheel frame. Frame-locked, so they move with the transforms.
+/// that shows its spin) in its wheel frame; with tyres, each hub's rim in its hub frame.
+/// Frame-locked, so they move with the transforms.
 pub fn car_entities(scene: &Scene) -> Vec<SceneEntity> {
     let v = &scene.vehicle;
     let mut body = SceneEntity::new(FRAME_CHASSIS, "chassis", true);
@@ -161,29 +193,11 @@ pub fn car_entities(scene: &Scene) -> Vec<SceneEntity> {
         value: "a box around the CG standing in for the sprung mass (no collider)".into(),
     });
     let mut out = vec![body];
+    let width = scene.engine.wheel_width_m;
     for axle in AxleId::BOTH {
-        let a = v.axle(axle);
-        let r = a.wheel_radius_m;
-        let width = scene.engine.wheel_width_m;
+        let r = v.axle(axle).wheel_radius_m;
         let mut e = SceneEntity::new(FRAME_WHEELS[axle as usize], axle.name(), true);
-        // A Rapier-style cylinder along local z (across the track): rotate its local y axis
-        // onto z, i.e. +90° about x, then map the pose to Foxglove.
-        let h = std::f64::consts::FRAC_PI_4;
-        let across = Pose {
-            position: Vec3 {
-                x: 0.0,
-                y: 0.0,
-                z: 0.0,
-            },
-            orientation: axes::orientation(h.sin(), 0.0, 0.0, h.cos()),
-        };
-        e.cylinders.push(Cylinder {
-            pose: across,
-            size: axes::size(2.0 * r, width, 2.0 * r),
-            bottom_scale: 1.0,
-            top_scale: 1.0,
-            color: TYRE,
-        });
+        e.cylinders.push(across_track(r, width, TYRE));
         e.cubes.push(Cube {
             pose: Pose {
                 position: Vec3 {
@@ -195,6 +209,33 @@ pub fn car_entities(scene: &Scene) -> Vec<SceneEntity> {
             },
             size: axes::size(1.8 * r, 0.04, width + 0.02),
             color: SPOKE,
+        });
+        if v.axle(axle).tyre.is_some() {
+            e.metadata.push(KeyValue {
+                key: "note".into(),
+                value: "the tyre's tread ring: it rolls on the road and spins; its hub's rim \
+                        sits the tyre deflection below its centre"
+                    .into(),
+            });
+        }
+        out.push(e);
+    }
+    for axle in AxleId::BOTH {
+        let a = v.axle(axle);
+        let Some(t) = a.tyre else { continue };
+        let id = format!("{}_hub", axle.name());
+        let mut e = SceneEntity::new(FRAME_HUBS[axle as usize], &id, true);
+        // The rim: it meets the road when the tyre deflects to the rim strike.
+        let rim_radius_m = a.wheel_radius_m - t.max_deflection_m;
+        e.cylinders
+            .push(across_track(rim_radius_m, width + 2.0 * RIM_PROUD_M, RIM));
+        e.metadata.push(KeyValue {
+            key: "note".into(),
+            value: format!(
+                "the hub on the suspension and its rim, radius {rim_radius_m:.4} m: the wheel \
+                 radius less the rim-strike deflection, {:.4} m",
+                t.max_deflection_m
+            ),
         });
         out.push(e);
     }
