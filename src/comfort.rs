@@ -223,6 +223,11 @@ pub fn reactions(aw_m_s2: f64) -> Vec<&'static str> {
         .collect()
 }
 
+/// The root mean square of `values` (NaN for none), in their unit.
+pub fn rms(values: &[f64]) -> f64 {
+    (values.iter().map(|v| v * v).sum::<f64>() / values.len() as f64).sqrt()
+}
+
 /// Comfort measures of an already weighted acceleration (and the same span unweighted),
 /// sampled every `timestep_s`.
 pub fn measures(
@@ -235,7 +240,6 @@ pub fn measures(
     }
     let n = weighted_m_s2.len() as f64;
     let duration_s = n * timestep_s;
-    let rms = |x: &[f64]| (x.iter().map(|v| v * v).sum::<f64>() / n).sqrt();
     let aw = rms(weighted_m_s2);
     let vdv = (weighted_m_s2.iter().map(|v| v.powi(4)).sum::<f64>() * timestep_s).powf(0.25);
     let peak = weighted_m_s2.iter().fold(0.0f64, |m, v| m.max(v.abs()));

@@ -1,6 +1,7 @@
 //! Computing the report: the modes, criteria, comparison and frequency response of the
 //! scene, and the ride-comfort run of the same car on an ISO 8608 road.
 
+use super::tyre_load::{tyre_loads, TyreLoad};
 use super::{time_criteria, Report, ReportError, ReportOptions};
 use crate::comfort::{self, Comfort};
 use crate::compare::compare;
@@ -31,6 +32,9 @@ pub struct ComfortRun {
     pub weighted_m_s2: Vec<f64>,
     /// The measures.
     pub comfort: Comfort,
+    /// Each tyre's dynamic load over the same samples as the measures, front then rear
+    /// (a car with tyres; empty for the paper's rigid wheel).
+    pub tyre_loads: Vec<TyreLoad>,
 }
 
 /// The comfort scene: the report's car at its speed over an ISO 8608 road that starts under
@@ -72,12 +76,15 @@ pub fn comfort_run(
         COMFORT_TIMESTEP_S,
         COMFORT_SKIP_S,
     )?;
+    let skip = (COMFORT_SKIP_S / COMFORT_TIMESTEP_S).round() as usize;
+    let tyre_loads = tyre_loads(&s.vehicle, &r, skip);
     Ok(Some(ComfortRun {
         scene: s,
         t_s: r.t_s,
         seat_m_s2: r.seat_acceleration_m_s2,
         weighted_m_s2: weighted,
         comfort: c,
+        tyre_loads,
     }))
 }
 

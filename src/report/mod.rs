@@ -1,7 +1,9 @@
 //! The design report: one self-contained HTML file (`report.html`) with the figures embedded
 //! as base64 PNG data URIs. It gathers what the other modules compute — modes, criteria,
 //! engine beside linear, frequency response, ride comfort on an ISO 8608 road — and the
-//! validity verdict, for one scene.
+//! validity verdict, for one scene. For a car with tyres it adds the wheel-hop modes, the
+//! suspension travel and tyre load responses, the road-holding criterion on the comfort road
+//! ([`tyre_load`]) and the linear model's own tyre warnings.
 //!
 //! [`build`] computes everything into a [`Report`], [`to_html`] renders it (the page in
 //! `html.rs`, one function per entry of [`SECTIONS`] in `sections.rs`, the style sheet in
@@ -14,6 +16,7 @@ mod html;
 mod inputs;
 mod sections;
 pub mod time_criteria;
+pub mod tyre_load;
 
 pub use build::{
     build, comfort_run, comfort_scene, ComfortRun, COMFORT_SKIP_S, COMFORT_TIMESTEP_S,
