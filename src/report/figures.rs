@@ -2,9 +2,9 @@
 
 use crate::comfort;
 use crate::linear::frf::FrequencyResponse;
-use crate::linear::Mode;
+use crate::linear::{Mode, ModeKind};
 use crate::plot::{de, draw_legend, log_ticks, smooth_line, tick, Figure};
-use crate::vehicle::Vehicle;
+use crate::vehicle::{AxleId, Vehicle};
 use plotters::coord::combinators::{LogCoord, WithKeyPoints};
 use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::coord::types::RangedCoordf64;
@@ -120,7 +120,8 @@ where
 }
 
 /// Each mode's shape: the body line at its two extremes about the static line, the axles and
-/// the oscillation centre (node), in the x–y plane (x forward).
+/// the oscillation centre (node), in the x–y plane (x forward). A car with tyres has four
+/// modes, drawn two by two, each with its hubs (wheel centres) at both extremes too.
 pub struct ModeShapesFigure<'a> {
     /// The car.
     pub vehicle: &'a Vehicle,
@@ -131,7 +132,12 @@ pub struct ModeShapesFigure<'a> {
 impl Figure for ModeShapesFigure<'_> {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
         root.fill(&WHITE).map_err(de)?;
-        let panels = root.split_evenly((1, self.modes.len().max(1)));
+        let n = self.modes.len().max(1);
+        let panels = if self.modes.iter().any(|m| m.shape.len() == 4) {
+            root.split_evenly((2, n.div_ceil(2)))
+        } else {
+            root.split_evenly((1, n))
+        };
         let axles = (
             self.vehicle.front.cg_distance_m,
             self.vehicle.rear.cg_distance_m,
@@ -150,9 +156,15 @@ fn draw_mode<DB: DrawingBackend>(
     m: &Mode,
 ) -> Result<(), String> {
     let (y, theta) = (m.shape[0], m.shape[1]);
-    // Scale so the larger axle displacement is 0.25 m on the drawing.
+    // The hubs' displacements, front and rear (a car with tyres).
+    let hubs = (m.shape.len() == 4).then(|| [m.shape[2], m.shape[3]]);
+    // Scale so the largest axle (or hub) displacement is 0.25 m on the drawing.
     let disp = |x: f64| y + x * theta;
-    let scale = 0.25 / disp(lf).abs().max(disp(-lr).abs()).max(1e-12);
+    let largest = hubs
+        .iter()
+        .flatten()
+        .fold(disp(lf).abs().max(disp(-lr).abs()), |a, h| a.max(h.abs()));
+    let scale = 0.25 / largest.max(1e-12);
     let node = m.node_x_m;
     let x_lo = (-lr - 0.3).min(if node.is_finite() { node - 0.3 } else { 0.0 });
     let x_hi = (lf + 0.3).max(if node.is_finite() { node + 0.3 } else { 0.0 });
@@ -170,12 +182,54 @@ fn draw_mode<DB: DrawingBackend>(
     )?;
     draw_body(&mut chart, (lf, lr), (x_lo, x_hi), |x| scale * disp(x))?;
     draw_car(&mut chart, (lf, lr), node)?;
-    draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 12)
+    if let Some([front, rear]) = hubs {
+        draw_hubs(&mut chart, (lf, lr), [scale * front, scale * rear])?;
+    }
+    // The legend away from a hopping rear wheel, which rises to the top left.
+    let legend_at = if m.kind == ModeKind::RearWheelHop {
+        SeriesLabelPosition::UpperRight
+    } else {
+        SeriesLabelPosition::UpperLeft
+    };
+    draw_legend(&mut chart, legend_at, 12)
 }
 
-/// "bounce mode, 2.765 Hz — node 1.234 m ahead of CG".
+/// The hubs at both extremes of a mode: a dot at each axle, `hub` the scaled displacement
+/// (front, rear) at the + extreme, joined to the body's end by the suspension.
+fn draw_hubs<DB: DrawingBackend>(
+    chart: &mut LinearChart<'_, DB>,
+    (lf, lr): (f64, f64),
+    hub: [f64; 2],
+) -> Result<(), String> {
+    for (sign, color, label) in [(1.0, BLUE, "hub +"), (-1.0, ORANGE, "hub −")] {
+        chart
+            .draw_series([(lf, sign * hub[0]), (-lr, sign * hub[1])].map(|p| {
+                EmptyElement::at(p)
+                    + Circle::new((0, 0), 7, color.filled())
+                    + Circle::new((0, 0), 7, BLACK.stroke_width(1))
+            }))
+            .map_err(de)?
+            .label(label)
+            .legend(move |(x, y)| Circle::new((x + 10, y), 5, color.filled()));
+    }
+    Ok(())
+}
+
+/// "bounce mode, 2.765 Hz — node 1.234 m ahead of CG"; "front_wheel_hop mode, 15.107 Hz —
+/// 99.6 % of its energy in the front wheel".
 fn mode_title(m: &Mode) -> String {
     let kind = m.kind.name();
+    if !m.kind.is_body() {
+        let (share, wheel) = match m.kind {
+            ModeKind::FrontWheelHop => (m.energy_share[1], "front"),
+            _ => (m.energy_share[2], "rear"),
+        };
+        return format!(
+            "{kind} mode, {:.3} Hz — {:.1} % of its energy in the {wheel} wheel",
+            m.frequency_hz,
+            share * 100.0
+        );
+    }
     let node = m.node_x_m;
     let where_ = if node.is_finite() {
         format!(
@@ -306,7 +360,9 @@ impl Figure for RoadInputFigure<'_> {
     }
 }
 
-/// Frequency response gains on a log frequency axis, with the wheelbase notches marked.
+/// Frequency response gains on a log frequency axis, with the wheelbase notches marked: the
+/// body's (heave, pitch, seat acceleration), and for a car with tyres (wheel-hop modes among
+/// `modes`) the suspension travel and the dynamic tyre load of each axle too.
 pub struct FrfFigure<'a> {
     /// The response.
     pub frf: &'a FrequencyResponse,
@@ -320,6 +376,9 @@ pub struct FrfFigure<'a> {
     pub title: &'a str,
 }
 
+/// One curve of a gain panel: its gain, colour, and legend label.
+type Curve<'a> = (&'a [f64], RGBColor, &'a str);
+
 impl Figure for FrfFigure<'_> {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
         root.fill(&WHITE).map_err(de)?;
@@ -327,60 +386,112 @@ impl Figure for FrfFigure<'_> {
             .titled(self.title, ("sans-serif", 20).into_font())
             .map_err(de)?;
         let f = self.frf.frequencies_hz();
-        let panels = root.split_evenly((3, 1));
-        let series: [(&str, Vec<f64>, &[f64]); 3] = [
+        let tyres = self.modes.iter().any(|m| !m.kind.is_body());
+        let panels = root.split_evenly((if tyres { 5 } else { 3 }, 1));
+        // Wheel hop's names stand at the top right, where a rigid-wheel car's legend goes.
+        let legend_at = || {
+            if tyres {
+                SeriesLabelPosition::UpperLeft
+            } else {
+                SeriesLabelPosition::UpperRight
+            }
+        };
+        let label = "gain (wheelbase delay at the scene speed)";
+        let (heave, pitch, seat) = (
+            self.frf.heave_gain(),
+            self.frf.pitch_gain_rad_per_m(),
+            self.frf.seat_acceleration_gain_m_s2_per_m(),
+        );
+        let body: [(&str, Vec<Curve>, &[f64]); 3] = [
             (
                 "heave / road, m/m",
-                self.frf.heave_gain(),
+                vec![(&heave, BLUE, label)],
                 self.heave_notches_hz,
             ),
             (
                 "pitch / road, rad/m",
-                self.frf.pitch_gain_rad_per_m(),
+                vec![(&pitch, BLUE, label)],
                 self.pitch_notches_hz,
             ),
             (
                 "seat accel. / road, (m/s²)/m",
-                self.frf.seat_acceleration_gain_m_s2_per_m(),
+                vec![(&seat, BLUE, label)],
                 &[],
             ),
         ];
-        for (panel, (ylabel, gain, notches)) in panels.iter().zip(series.iter()) {
-            draw_gain(panel, (&f, gain), ylabel, notches, self.modes)?;
+        let travel = AxleId::BOTH.map(|a| self.frf.travel_gain(a));
+        // In kN/m, so the ticks stay short.
+        let load = AxleId::BOTH.map(|a| {
+            let g = self.frf.tyre_load_gain_n_per_m(a);
+            g.into_iter().map(|v| v * 1e-3).collect::<Vec<f64>>()
+        });
+        let wheels: [(&str, Vec<Curve>, &[f64]); 2] = [
+            (
+                "suspension travel / road, m/m",
+                vec![(&travel[0], BLUE, "front"), (&travel[1], ORANGE, "rear")],
+                &[],
+            ),
+            (
+                "dynamic tyre load / road, kN/m",
+                vec![(&load[0], BLUE, "front"), (&load[1], ORANGE, "rear")],
+                &[],
+            ),
+        ];
+        let rows = body
+            .iter()
+            .chain(wheels.iter().take(if tyres { 2 } else { 0 }));
+        for (panel, (ylabel, curves, notches)) in panels.iter().zip(rows) {
+            draw_gain(
+                panel,
+                (&f, curves),
+                ylabel,
+                notches,
+                self.modes,
+                legend_at(),
+            )?;
         }
         Ok(())
     }
 }
 
-/// One gain over frequency, Hz, with its notches and the modes' natural frequencies marked.
+/// Gains over frequency, Hz, with the notches and the modes' natural frequencies marked, the
+/// legend at `legend_at`.
 fn draw_gain<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    (f, gain): (&[f64], &[f64]),
+    (f, curves): (&[f64], &[Curve]),
     ylabel: &str,
     notches: &[f64],
     modes: &[Mode],
+    legend_at: SeriesLabelPosition,
 ) -> Result<(), String> {
     let (f_lo, f_hi) = (
         f.first().copied().unwrap_or(0.1),
         f.last().copied().unwrap_or(10.0),
     );
-    let hi = gain.iter().fold(0.0f64, |m, v| m.max(*v)) * 1.08 + 1e-12;
+    let hi = curves
+        .iter()
+        .flat_map(|c| c.0.iter())
+        .fold(0.0f64, |m, v| m.max(*v))
+        * 1.08
+        + 1e-12;
     let mut chart = panel(
         area,
         log_axis(f_lo, f_hi),
         0.0..hi,
         ("frequency, Hz", ylabel),
     )?;
-    smooth_line(
-        &mut chart,
-        f.iter().copied().zip(gain.iter().copied()),
-        BLUE,
-        3,
-        Some("gain (wheelbase delay at the scene speed)"),
-    )?;
+    for &(gain, color, label) in curves {
+        smooth_line(
+            &mut chart,
+            f.iter().copied().zip(gain.iter().copied()),
+            color,
+            3,
+            Some(label),
+        )?;
+    }
     vertical_marks(&mut chart, notches, (0.0, hi), "wheelbase notch")?;
     mode_marks(&mut chart, modes, (0.0, hi))?;
-    draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 13)
+    draw_legend(&mut chart, legend_at, 13)
 }
 
 /// A dashed grey line at each mode's natural frequency from `lo` to `hi`, named at the top.
