@@ -8,10 +8,12 @@ use super::{time_criteria, ComfortRun, Report, ReportError, COMFORT_SKIP_S, COMF
 use crate::compare::{linear_input_name, CompareFigure, ModelSummary};
 use crate::criteria::{ride_classes, Criterion};
 use crate::linear::frf::{notches_hz, FrequencyResponse};
+use crate::linear::validity::{self, TyreInterval};
 use crate::linear::Mode;
 use crate::plot;
 use crate::road::random::{class_gd_n0_m3, class_letter};
 use crate::scene::{Obstacle, Scene};
+use crate::series::argmax_abs;
 use crate::vehicle::AxleId;
 use std::fmt::Write as _;
 
@@ -42,7 +44,18 @@ pub(super) const WRITERS: [Writer; 8] = [
     verdict,
 ];
 
-/// The axles' parameters side by side, the body's and the run's, and the road.
+/// One row of the axles' table: a quantity, front and rear.
+fn axle_row(h: &mut String, name: &str, f: impl Fn(AxleId) -> f64) {
+    let _ = writeln!(
+        h,
+        "<tr><td>{name}</td><td>{}</td><td>{}</td></tr>",
+        num(f(AxleId::Front)),
+        num(f(AxleId::Rear))
+    );
+}
+
+/// The axles' parameters side by side (with tyres, the tyres' and unsprung masses' too), the
+/// body's and the run's, and the road.
 fn vehicle_and_scene(h: &mut String, r: &Report) -> Result<(), ReportError> {
     let s = &r.scene;
     let v = &s.vehicle;
@@ -56,13 +69,36 @@ fn vehicle_and_scene(h: &mut String, r: &Report) -> Result<(), ReportError> {
         ("static load, N", &|a| v.static_load_n(a)),
         ("wheel radius, m", &|a| v.axle(a).wheel_radius_m),
     ];
-    for (name, f) in rows {
-        let _ = writeln!(
+    for (i, (name, f)) in rows.into_iter().enumerate() {
+        // With tyres the axle's spring is the suspension's own, the wheel rate.
+        let name = if v.has_tyres() && i == 1 {
+            "suspension stiffness (wheel rate), N/m"
+        } else {
+            name
+        };
+        axle_row(h, name, f);
+    }
+    if let (Some(tf), Some(tr)) = (v.front.tyre, v.rear.tyre) {
+        let tyre = |a: AxleId| if a == AxleId::Front { tf } else { tr };
+        axle_row(
             h,
-            "<tr><td>{name}</td><td>{}</td><td>{}</td></tr>",
-            num(f(AxleId::Front)),
-            num(f(AxleId::Rear))
+            "equivalent stiffness, spring and tyre in series (eq. 7 and the ride frequency use it), N/m",
+            |a| v.axle(a).equivalent_stiffness_n_per_m(),
         );
+        axle_row(h, "unsprung mass, kg", |a| tyre(a).unsprung_mass_kg);
+        axle_row(h, "tyre stiffness, N/m", |a| tyre(a).stiffness_n_per_m);
+        axle_row(h, "tyre damping, N·s/m", |a| tyre(a).damping_ns_per_m);
+        axle_row(
+            h,
+            "static tyre load (axle load and unsprung weight), N",
+            |a| v.static_tyre_load_n(a),
+        );
+        axle_row(h, "static tyre deflection, mm", |a| {
+            1e3 * v.static_tyre_load_n(a) / tyre(a).stiffness_n_per_m
+        });
+        axle_row(h, "rim-strike tyre deflection, mm", |a| {
+            1e3 * tyre(a).max_deflection_m
+        });
     }
     h.push_str("</table>\n");
     let _ = writeln!(
@@ -145,9 +181,15 @@ fn describe(o: &Obstacle) -> String {
     }
 }
 
-/// The modes' table and their shapes.
+/// The modes' table and their shapes; with tyres each mode's share of kinetic energy in the
+/// body and in each wheel, which names the wheel-hop modes.
 fn modes(h: &mut String, r: &Report) -> Result<(), ReportError> {
-    h.push_str("<table><tr><th>mode</th><th>undamped, Hz</th><th>damped, Hz</th><th>damping ratio</th><th>oscillation centre (node), m from the CG</th><th>Y/Θ, m</th></tr>\n");
+    let tyres = r.scene.vehicle.has_tyres();
+    h.push_str("<table><tr><th>mode</th><th>undamped, Hz</th><th>damped, Hz</th><th>damping ratio</th><th>oscillation centre (node), m from the CG</th><th>Y/Θ, m</th>");
+    if tyres {
+        h.push_str("<th>kinetic energy: body / front wheel / rear wheel, %</th>");
+    }
+    h.push_str("</tr>\n");
     for m in &r.modes {
         let kind = m.kind.name();
         let node = if m.node_x_m.is_finite() {
@@ -159,18 +201,26 @@ fn modes(h: &mut String, r: &Report) -> Result<(), ReportError> {
         } else {
             "∞ (pure heave)".into()
         };
-        let _ = writeln!(
+        let _ = write!(
             h,
-            "<tr><td>{kind}</td><td>{}</td><td>{}</td><td>{}</td><td>{node}</td><td>{}</td></tr>",
+            "<tr><td>{kind}</td><td>{}</td><td>{}</td><td>{}</td><td>{node}</td><td>{}</td>",
             num(m.frequency_hz),
             num(m.damped_frequency_hz),
             num(m.damping_ratio),
             num(m.amplitude_ratio_m)
         );
+        if tyres {
+            let [b, f, w] = m.energy_share.map(|e| e * 100.0);
+            let _ = write!(h, "<td>{b:.1} / {f:.1} / {w:.1}</td>");
+        }
+        h.push_str("</tr>\n");
     }
     h.push_str("</table>\n<p>A mode whose oscillation centre lies inside the wheelbase is a pitch mode, outside it a bounce mode. The drawing shows the body line at both extremes of each mode (scaled), the axles, and the node.</p>\n");
+    if tyres {
+        h.push_str("<p>With tyres the car has four modes. A mode whose kinetic energy is mostly in an unsprung mass is that wheel's hop: the wheel bouncing on its tyre under a body that hardly moves (its node is the body's, and says little). The drawing adds each hub (wheel centre) at both extremes.</p>\n");
+    }
     let fig = plot::png_bytes(
-        (1200, 420),
+        if tyres { (1200, 840) } else { (1200, 420) },
         &ModeShapesFigure {
             vehicle: &r.scene.vehicle,
             modes: &r.modes,
@@ -210,7 +260,51 @@ fn criteria(h: &mut String, r: &Report) -> Result<(), ReportError> {
         r.comparison.engine.rear_input_start_s,
         &r.modes,
     ));
+    if let Some(cr) = r.comfort.as_ref().filter(|c| !c.tyre_loads.is_empty()) {
+        road_holding(h, r, cr);
+    }
     Ok(())
+}
+
+/// The comfort road in words: "the ISO 8608 class C road (seed 1) at 20 km/h".
+fn comfort_road_name(r: &Report) -> String {
+    format!(
+        "the ISO 8608 class {} road (seed {}) at {} km/h",
+        class_letter(r.options.road_class_k),
+        r.options.road_seed,
+        num(r.scene.run.speed_kmh)
+    )
+}
+
+/// Road holding on the comfort road (a car with tyres): σ(F_dyn)/F_stat per tyre against
+/// Mitschke & Wallentowitz's 1/3, with the share of time each linear tyre pulls beside the
+/// share a Gaussian load would.
+fn road_holding(h: &mut String, r: &Report, cr: &ComfortRun) {
+    let road = comfort_road_name(r);
+    let _ = writeln!(h, "<h3>Road holding: the dynamic tyre load on {road}</h3>");
+    let rows: Vec<Criterion> = cr.tyre_loads.iter().map(|t| t.criterion(&road)).collect();
+    criteria_table(h, &rows);
+    h.push_str("<table><tr><th>tyre</th><th>static load F<sub>stat</sub>, N</th><th>σ(F<sub>dyn</sub>), N</th><th>σ(F<sub>dyn</sub>)/F<sub>stat</sub></th><th>time the linear tyre force is below 0</th><th>the same for a Gaussian load, Φ(−F<sub>stat</sub>/σ)</th></tr>\n");
+    for t in &cr.tyre_loads {
+        let _ = writeln!(
+            h,
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.3}</td><td>{:.3} %</td><td>{:.3} %</td></tr>",
+            t.axle.name(),
+            num(t.static_load_n),
+            num(t.rms_dynamic_n),
+            t.ratio,
+            t.share_pulling * 100.0,
+            t.gaussian_share_pulling * 100.0
+        );
+    }
+    h.push_str("</table>\n");
+    let _ = writeln!(
+        h,
+        "<p>Read on the linear model over the ride-comfort run below ({} s at {} s, the first {} s left out), the tyre force as the linear model gives it, the static load included. At σ(F<sub>dyn</sub>)/F<sub>stat</sub> = 1/3 a Gaussian tyre load is below zero Φ(−3) = 0.13 % of the time: there the real tyre leaves the road, the linear one pulls on it.</p>",
+        num(cr.scene.run.duration_s),
+        COMFORT_TIMESTEP_S,
+        COMFORT_SKIP_S
+    );
 }
 
 /// The paper's ride classes with the body modes in each: informative, beside the graded
@@ -366,7 +460,11 @@ fn frf_figure(h: &mut String, r: &Report, f: &FrequencyResponse) -> Result<(), R
     let hn = notches_hz(&freq, &f.heave_gain());
     let pn = notches_hz(&freq, &f.pitch_gain_rad_per_m());
     let fig = plot::png_bytes(
-        (1200, 900),
+        if r.scene.vehicle.has_tyres() {
+            (1200, 1450)
+        } else {
+            (1200, 900)
+        },
         &FrfFigure {
             frf: f,
             heave_notches_hz: &hn,
@@ -379,7 +477,8 @@ fn frf_figure(h: &mut String, r: &Report, f: &FrequencyResponse) -> Result<(), R
             ),
         },
     )?;
-    let _ = writeln!(h, "<figure>{}<figcaption>Gains per metre of road height. Grey dashed lines: the natural frequencies of the modes. Red lines: notches, where the wheelbase delay cancels heave (f = (k + ½)·V/L) or pitch (f = k·V/L).</figcaption></figure>", img(&fig, "frequency response"));
+    let tyres = r.scene.vehicle.has_tyres();
+    let _ = writeln!(h, "<figure>{}<figcaption>Gains per metre of road height{}. Grey dashed lines: the natural frequencies of the modes. Red lines: notches, where the wheelbase delay cancels heave (f = (k + ½)·V/L) or pitch (f = k·V/L).</figcaption></figure>", img(&fig, "frequency response"), if tyres { ": the body (heave, pitch, seat acceleration), then per axle the suspension travel (working space) and the dynamic tyre load (road holding)" } else { "" });
     if let Some(p) = pulse_road(s) {
         if (p.prescribed_lag_s - f.delay_s).abs() > 5e-4 {
             let _ = writeln!(
@@ -402,7 +501,33 @@ fn frf_figure(h: &mut String, r: &Report, f: &FrequencyResponse) -> Result<(), R
         list(&pn),
         1.0 / f.delay_s
     );
+    if tyres {
+        wheel_peaks(h, f, &freq);
+    }
     Ok(())
+}
+
+/// Where the suspension travel and the dynamic tyre load of each axle peak (a car with tyres).
+fn wheel_peaks(h: &mut String, f: &FrequencyResponse, freq: &[f64]) {
+    let peak = |gain: Vec<f64>| {
+        let i = argmax_abs(&gain);
+        (gain[i], freq[i])
+    };
+    h.push_str("<table><tr><th>axle</th><th>largest suspension travel / road</th><th>largest dynamic tyre load / road</th></tr>\n");
+    for axle in AxleId::BOTH {
+        let (travel, f_travel) = peak(f.travel_gain(axle));
+        let (load, f_load) = peak(f.tyre_load_gain_n_per_m(axle));
+        let _ = writeln!(
+            h,
+            "<tr><td>{}</td><td>{:.3} m/m at {:.2} Hz</td><td>{:.0} N/m at {:.2} Hz</td></tr>",
+            axle.name(),
+            travel,
+            f_travel,
+            load,
+            f_load
+        );
+    }
+    h.push_str("</table>\n");
 }
 
 /// Ride comfort on the ISO 8608 road (none at rest): the run, the figure, its measures and
@@ -429,6 +554,20 @@ fn ride_comfort(h: &mut String, r: &Report) -> Result<(), ReportError> {
     // The figure before the measures, so a printed page holds it with the heading.
     let _ = writeln!(h, "<figure>{}<figcaption>Top: the road under the front wheel. Middle: seat acceleration, unweighted and W<sub>k</sub>-weighted. Bottom: the W<sub>k</sub> weighting with the car's natural frequencies (grey dashed lines).</figcaption></figure>", img(&fig, "ride comfort"));
     comfort_table(h, cr);
+    if s.vehicle.has_tyres() {
+        let hop: Vec<String> = r
+            .modes
+            .iter()
+            .filter(|m| !m.kind.is_body())
+            .map(|m| format!("{:.1} Hz", m.frequency_hz))
+            .collect();
+        let _ = writeln!(
+            h,
+            "<p class=\"note\">The model carries each unsprung mass on its tyre, so the road reaches the body through the wheels, which hop at {}: the seat-acceleration gain is largest just below wheel hop and falls above it (see the FRF above), where the paper's 2-DOF model lets it keep rising. Its tyre is linear: it never leaves the road, and pulls on it where a real tyre would lift (see the road-holding criterion above).</p>",
+            hop.join(" and ")
+        );
+        return Ok(());
+    }
     h.push_str("<p class=\"note\">Caveat: the paper's 2-DOF model has no unsprung mass and lumps tyre and spring into one stiffness, so the damper passes the road's velocity straight to the body and nothing filters it above the wheel-hop frequency a real car has (~10–15 Hz). The seat-acceleration gain therefore keeps rising with frequency (see the FRF above), and a<sub>w</sub> here is an upper estimate; the tyre's geometric filtering (the wheel-centre envelope) is the only high-frequency filter.</p>\n");
     Ok(())
 }
@@ -498,19 +637,24 @@ fn comfort_table(h: &mut String, cr: &ComfortRun) {
 }
 
 /// Whether the linear model is valid for the scene, with the reasons if not, and the
-/// thresholds it was judged by.
+/// thresholds it was judged by; for a car with tyres the linear model's own tyre warnings
+/// (its tyre would pull on the road, its rim strike it) in a table of their own.
 fn verdict(h: &mut String, r: &Report) -> Result<(), ReportError> {
     /// Reasons listed before the rest are counted.
     const SHOWN: usize = 12;
     let m = &r.comparison.metrics;
+    let v = &r.scene.vehicle;
+    let input = linear_input_name(&r.scene);
+    // The linear model's own tyre warnings are listed in their table, not among the reasons.
+    let own = validity::reasons(&m.linear_tyre_pulls, &m.linear_rim_strikes, v);
+    let reasons: Vec<&String> = m.reasons.iter().filter(|x| !own.contains(x)).collect();
     if m.linear_valid {
         h.push_str("<p class=\"verdict pass\">The linear model is valid for this scene: it agrees with the engine within the thresholds and the small-angle assumption holds.</p>\n");
     } else {
         h.push_str(
             "<p class=\"verdict fail\">The linear model is not valid for this scene:</p>\n<ul>",
         );
-        let input = linear_input_name(&r.scene);
-        for reason in m.reasons.iter().take(SHOWN) {
+        for reason in reasons.iter().take(SHOWN) {
             // The NRMSE reasons compare the two models; every other reason (lift-off, the
             // largest pitch) is measured in the engine (`compare::metrics`).
             let about = if reason.starts_with("NRMSE") {
@@ -520,8 +664,15 @@ fn verdict(h: &mut String, r: &Report) -> Result<(), ReportError> {
             };
             let _ = write!(h, "<li>{about}: {}</li>", esc(reason));
         }
-        if m.reasons.len() > SHOWN {
-            let _ = write!(h, "<li>… and {} more</li>", m.reasons.len() - SHOWN);
+        if reasons.len() > SHOWN {
+            let _ = write!(h, "<li>… and {} more</li>", reasons.len() - SHOWN);
+        }
+        if !own.is_empty() {
+            let _ = write!(
+                h,
+                "<li>linear model ({input}), by its own tyre warnings: {} (below)</li>",
+                own.len()
+            );
         }
         h.push_str("</ul>\n");
     }
@@ -534,5 +685,101 @@ fn verdict(h: &mut String, r: &Report) -> Result<(), ReportError> {
         m.lift_off_duration_s,
         m.max_lift_off_gap_m * 100.0
     );
+    if v.has_tyres() {
+        tyre_warnings(h, r, input);
+    }
     Ok(())
+}
+
+/// The linear model's own tyre warnings ([`validity`]): each interval in which its tyre
+/// force is below zero or its tyre deflection beyond the rim strike, beside what the engine
+/// did.
+fn tyre_warnings(h: &mut String, r: &Report, input: &str) {
+    let m = &r.comparison.metrics;
+    let v = &r.scene.vehicle;
+    h.push_str("<h3>The linear model's own tyre warnings</h3>\n");
+    let warnings: Vec<(&TyreInterval, &str)> = m
+        .linear_tyre_pulls
+        .iter()
+        .map(|p| (p, "tyre force below 0: the tyre would pull on the road"))
+        .chain(m.linear_rim_strikes.iter().map(|s| {
+            (
+                s,
+                "tyre deflection past the rim strike: the rim would hit the road",
+            )
+        }))
+        .collect();
+    if warnings.is_empty() {
+        let _ = writeln!(
+            h,
+            "<p>None: fed the {input}, the linear model's tyres push on the road throughout and stay off their rims (deflection at most {}).</p>",
+            AxleId::BOTH
+                .map(|a| format!(
+                    "{:.1} mm {} against {:.1} mm",
+                    validity::max_tyre_deflection_m(&r.comparison.linear, a).unwrap_or(f64::NAN) * 1e3,
+                    a.name(),
+                    v.axle(a).tyre.map_or(f64::NAN, |t| t.max_deflection_m) * 1e3
+                ))
+                .join(", ")
+        );
+        return;
+    }
+    let _ = writeln!(
+        h,
+        "<p>Fed the {input}, the linear model's tyres do what no tyre can. Where they do, the model predicts its own invalidity, whatever the engine says.</p>"
+    );
+    h.push_str("<table><tr><th>tyre</th><th>warning</th><th>from – to, s</th><th>worst</th><th>the engine's tyre in the same interval</th></tr>\n");
+    let e = &r.comparison.engine;
+    for (w, what) in warnings {
+        let axle = if w.wheel == "front" {
+            AxleId::Front
+        } else {
+            AxleId::Rear
+        };
+        let inside = |column: &[f64]| -> Vec<f64> {
+            e.t_s
+                .iter()
+                .zip(column)
+                .filter(|(t, _)| **t >= w.start_s && **t <= w.end_s)
+                .map(|(_, c)| *c)
+                .collect()
+        };
+        let (worst, engine) = match (w.min_force_n, w.max_deflection_m) {
+            (Some(f), _) => {
+                // Where the linear tyre pulls, the engine's wheel is in the air, or not.
+                let contact = inside(&e.wheel(axle).contact);
+                let airborne = contact.iter().filter(|c| **c == 0.0).count();
+                let engine = match (contact.len(), airborne) {
+                    (0, _) => "—".to_string(),
+                    (_, 0) => "on the road throughout".to_string(),
+                    (n, a) => format!(
+                        "airborne {:.0} % of the interval",
+                        100.0 * a as f64 / n as f64
+                    ),
+                };
+                (format!("{f:.0} N"), engine)
+            }
+            (None, Some(d)) => {
+                // Where the linear tyre passes the rim strike, the engine's stops at it.
+                let deflection = inside(&e.wheel(axle).tyre_deflection_m);
+                let engine = if deflection.is_empty() {
+                    "—".to_string()
+                } else {
+                    format!(
+                        "largest deflection {:.1} mm, against its rim stop at {:.1} mm",
+                        deflection.iter().fold(f64::NEG_INFINITY, |a, b| a.max(*b)) * 1e3,
+                        v.axle(axle).tyre.map_or(f64::NAN, |t| t.max_deflection_m) * 1e3
+                    )
+                };
+                (format!("{:.1} mm", d * 1e3), engine)
+            }
+            _ => ("—".to_string(), "—".to_string()),
+        };
+        let _ = writeln!(
+            h,
+            "<tr><td>{}</td><td>{what}</td><td>{:.3} – {:.3}</td><td>{worst}</td><td>{engine}</td></tr>",
+            w.wheel, w.start_s, w.end_s
+        );
+    }
+    h.push_str("</table>\n");
 }

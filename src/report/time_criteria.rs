@@ -154,6 +154,8 @@ pub fn explanation_html(
 ) -> String {
     let mut h = String::new();
     h.push_str("<p>Samant's 0.2–0.5 s is tested two ways. <b>As 2 % settling</b>: a mode's envelope decays as e<sup>−ζωt</sup>, so settling to 2 % takes −ln 0.02/(ζω<sub>n</sub>) =");
+    // Samant's figure is about the body: the wheel-hop modes of a car with tyres are left out.
+    let modes: Vec<&Mode> = modes.iter().filter(|m| m.kind.is_body()).collect();
     let estimates: Vec<String> = modes
         .iter()
         .map(|m| {
