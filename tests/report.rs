@@ -119,6 +119,17 @@ fn report_on_the_paper_scene_has_its_sections_and_valid_embedded_pngs() {
         !html.contains("src=\"http") && !html.contains("src=\"file"),
         "self-contained"
     );
+    for tyre_only in [
+        "Road holding",
+        "wheel_hop",
+        "tyre warnings",
+        "kinetic energy",
+    ] {
+        assert!(
+            !html.contains(tyre_only),
+            "a rigid-wheel car's report: {tyre_only}"
+        );
+    }
     let mut images = 0;
     for part in html.split("<img ").skip(1) {
         let src = part.split("src=\"").nth(1).expect("img has a src");
@@ -219,4 +230,167 @@ fn report_names_the_input_the_class_and_the_model_of_each_line() {
         "<li>engine against the linear model (prescribed pulse): NRMSE of heave 466.1 %"
     ));
     assert!(verdict.contains("front wheel airborne 0.51–1.40 s, 102.5 cm, 4 brief touches"));
+}
+
+/// σ of each tyre's dynamic load over the comfort road, from the frequency response: the
+/// road reaches the front wheel as a stationary process of PSD G_d(n) (ISO 8608) and the
+/// rear wheel wheelbase/V later, which the FRF's transfer holds, so
+/// σ² = ∫ |H(nV)|² G_d(n) dn over the band the road is generated in (`road::random`).
+fn spectral_sigma_n(scene: &halfcar::Scene, class_k: u8) -> [f64; 2] {
+    use halfcar::road::random::{class_psd_m3, N_MAX_CYCLES_PER_M, N_MIN_CYCLES_PER_M};
+    let v = scene.vehicle();
+    let speed = scene.run().speed_m_s();
+    let points = 20_000;
+    let ratio = N_MAX_CYCLES_PER_M / N_MIN_CYCLES_PER_M;
+    let n: Vec<f64> = (0..points)
+        .map(|i| N_MIN_CYCLES_PER_M * ratio.powf(i as f64 / (points - 1) as f64))
+        .collect();
+    let f: Vec<f64> = n.iter().map(|n| n * speed).collect();
+    let frf = halfcar::linear::frf::frf(v, v.wheelbase_m() / speed, &f).unwrap();
+    halfcar::AxleId::BOTH.map(|axle| {
+        let gain = frf.tyre_load_gain_n_per_m(axle);
+        let y: Vec<f64> = (0..points)
+            .map(|i| gain[i] * gain[i] * class_psd_m3(class_k, n[i]))
+            .collect();
+        let var: f64 = (1..points)
+            .map(|i| 0.5 * (y[i] + y[i - 1]) * (n[i] - n[i - 1]))
+            .sum();
+        var.sqrt()
+    })
+}
+
+/// `halfcar report` on `scenes/baja-4dof.toml`: the four modes with the wheels' energy
+/// shares, the body, travel and tyre-load responses, the road-holding criterion on the
+/// comfort road, and the linear model's own tyre warnings in the verdict.
+///
+/// References: wheel hop near Gillespie's estimate f = √((k_s + k_t)/m_u)/2π (*Fundamentals
+/// of Vehicle Dynamics*, ch. 5), 15.08 / 14.12 Hz, within 1 % (the body's coupling moves it
+/// 0.2 / 0.8 %); σ(F_dyn) within 5 % of the spectral estimate σ² = ∫|H|²G_d dn: the road's
+/// amplitudes are exact at each harmonic, only their phases random, so what remains is the
+/// tyre's enveloping of short waves and the 18 s window (measured: front −2.1 %, rear
+/// −0.2 %); the pulls and rim strikes as docs/models.md measures them on this scene (the
+/// front tyre pulls from 0.4007 s while the engine's front wheel has left the road at
+/// 0.398 s; the engine's front tyre reaches 87 mm against its 72.5 mm rim stop, which a
+/// joint limit holds to within millimetres but for such an impact).
+#[test]
+fn report_with_tyres_shows_wheel_hop_tyre_loads_and_tyre_warnings() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    ok(&halfcar(&[
+        "report",
+        &scene_arg("baja-4dof.toml"),
+        "--out",
+        out,
+    ]));
+    let html = std::fs::read_to_string(dir.path().join("report.html")).unwrap();
+    for (id, title) in halfcar::report::SECTIONS {
+        assert!(
+            html.contains(&format!("<h2 id=\"{id}\">{title}</h2>")),
+            "{id}"
+        );
+    }
+    let scene = halfcar::Scene::load(common::scene_path("baja-4dof.toml")).unwrap();
+    let v = scene.vehicle();
+
+    // Modes: four, the wheel hops near the quarter-car estimate, each mostly in its wheel.
+    let modes = section(&html, "modes");
+    assert!(modes.contains("<th>kinetic energy: body / front wheel / rear wheel, %</th>"));
+    for (name, axle, share_at) in [
+        ("front_wheel_hop", halfcar::AxleId::Front, 1),
+        ("rear_wheel_hop", halfcar::AxleId::Rear, 2),
+    ] {
+        let row = &modes[modes.find(&format!("<tr><td>{name}</td>")).expect(name)..];
+        let row = &row[..row.find("</tr>").unwrap()];
+        let cells: Vec<&str> = row
+            .split("<td>")
+            .skip(1)
+            .map(|c| c.trim_end_matches("</td>"))
+            .collect();
+        let f_hz: f64 = cells[1].parse().unwrap();
+        let a = v.axle(axle);
+        let t = a.tyre.unwrap();
+        let estimate = ((a.stiffness_n_per_m + t.stiffness_n_per_m) / t.unsprung_mass_kg).sqrt()
+            / std::f64::consts::TAU;
+        assert!(
+            (f_hz / estimate - 1.0).abs() < 0.01,
+            "{name}: {f_hz} vs {estimate}"
+        );
+        let share: f64 = cells[6]
+            .split(" / ")
+            .nth(share_at)
+            .unwrap()
+            .parse()
+            .unwrap();
+        assert!(share > 95.0, "{name}: {share} % in its wheel");
+    }
+    assert!(modes.contains("<tr><td>pitch</td>") && modes.contains("<tr><td>bounce</td>"));
+
+    // Figures: mode shapes two by two, the FRF with travel and tyre load below the body's.
+    let sizes: Vec<(u32, u32)> = html
+        .split("src=\"data:image/png;base64,")
+        .skip(1)
+        .map(|p| check_png(&base64_decode(&p[..p.find('"').unwrap()])))
+        .collect();
+    assert_eq!(sizes.len(), 5);
+    assert_eq!(sizes[0], (1200, 840), "four mode panels");
+    assert_eq!(sizes[3], (1200, 1450), "five response panels");
+    let frf = section(&html, "frf");
+    assert!(frf.contains("suspension travel (working space) and the dynamic tyre load"));
+    assert!(frf.contains("<th>largest dynamic tyre load / road</th>"));
+
+    // Road holding on the comfort road: the time-domain RMS against the spectral estimate.
+    let criteria = section(&html, "criteria");
+    assert!(criteria.contains(
+        "Road holding: the dynamic tyre load on the ISO 8608 class C road (seed 1) at 20 km/h"
+    ));
+    assert!(criteria.contains("Mitschke &amp; Wallentowitz"));
+    let sigma = spectral_sigma_n(&scene, 3);
+    for (w, name) in ["front", "rear"].into_iter().enumerate() {
+        let axle = halfcar::AxleId::BOTH[w];
+        let row = &criteria[criteria.rfind(&format!("<tr><td>{name}</td>")).unwrap()..];
+        let cells: Vec<f64> = row[..row.find("</tr>").unwrap()]
+            .split("<td>")
+            .skip(2)
+            .take(3)
+            .map(|c| c.trim_end_matches("</td>").parse().unwrap())
+            .collect();
+        let (f_stat, rms_n, ratio) = (cells[0], cells[1], cells[2]);
+        assert!((f_stat - v.static_tyre_load_n(axle)).abs() < 1e-3);
+        assert!((ratio - rms_n / f_stat).abs() < 1e-3);
+        let off = rms_n / sigma[w] - 1.0;
+        eprintln!(
+            "{name}: σ(F_dyn) {rms_n} N against the spectral {} N ({:+.2} %)",
+            sigma[w],
+            off * 100.0
+        );
+        assert!(off.abs() < 0.05, "{name}: {rms_n} N vs {} N", sigma[w]);
+        assert!(
+            ratio < 1.0 / 3.0,
+            "a class C road at 20 km/h keeps this car's tyres down"
+        );
+    }
+
+    // The verdict: the engine's reasons, and the linear model's own tyre warnings apart.
+    let verdict = section(&html, "verdict");
+    assert!(
+        verdict.contains("by its own tyre warnings: 9 (below)"),
+        "{verdict}"
+    );
+    assert!(
+        !verdict.contains("engine (Rapier): linear model"),
+        "labelled by their model"
+    );
+    assert!(verdict.contains("<tr><td>front</td><td>tyre force below 0: the tyre would pull on the road</td><td>0.400 – 0.510</td>"));
+    assert!(verdict.contains("airborne 100 % of the interval"));
+    let at = verdict.find("largest deflection ").unwrap() + "largest deflection ".len();
+    let engine_mm: f64 = verdict[at..at + verdict[at..].find(' ').unwrap()]
+        .parse()
+        .unwrap();
+    assert!(
+        engine_mm > 72.5 && engine_mm < 100.0,
+        "the engine's front tyre at its rim stop: {engine_mm} mm"
+    );
+    assert!(verdict.contains("mm, against its rim stop at 72.5 mm"));
+    // The comfort caveat of the 2-DOF model is not this car's.
+    assert!(!section(&html, "comfort").contains("Caveat: the paper's 2-DOF model"));
 }

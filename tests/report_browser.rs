@@ -1,6 +1,7 @@
 //! The report in a real browser: headless Chromium opens `halfcar report
-//! scenes/baja-paper.toml` at 800 and 1280 px and the test fails if an image does not decode,
-//! if the page is wider than the window, or if the console shows anything.
+//! scenes/baja-paper.toml` (and `scenes/baja-4dof.toml`, the car with tyres) at 800 and
+//! 1280 px and the test fails if an image does not decode, if the page is wider than the
+//! window, or if the console shows anything.
 //!
 //! A copy of the report gets `tests/browser/check.js` at the top of its `<head>`; the script
 //! records errors, image decoding and overflow and writes them into the page, which
@@ -38,7 +39,14 @@ struct Seen {
 
 /// The report of `scenes/baja-paper.toml`, written into `dir`, as HTML text.
 fn paper_report(dir: &Path) -> String {
-    let scene = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/baja-paper.toml");
+    report_of("baja-paper.toml", dir)
+}
+
+/// The report of `scenes/NAME`, written into `dir`, as HTML text.
+fn report_of(name: &str, dir: &Path) -> String {
+    let scene = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("scenes")
+        .join(name);
     let out = Command::new(env!("CARGO_BIN_EXE_halfcar"))
         .arg("report")
         .arg(&scene)
@@ -150,12 +158,28 @@ fn report_decodes_fits_800_px_and_logs_nothing_in_chromium() {
         return;
     }
     let dir = tempfile::tempdir().unwrap();
-    let html = paper_report(dir.path());
+    decodes_fits_and_logs_nothing(&paper_report(dir.path()), dir.path());
+}
+
+/// The car with tyres adds columns and tables (energy shares, tyre loads, tyre warnings):
+/// they fit 800 px too.
+#[test]
+fn report_with_tyres_decodes_fits_800_px_and_logs_nothing_in_chromium() {
+    if !chromium_present("report_with_tyres_decodes_fits_800_px_and_logs_nothing_in_chromium") {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    decodes_fits_and_logs_nothing(&report_of("baja-4dof.toml", dir.path()), dir.path());
+}
+
+/// Opens `html` at 800 and 1280 px: every image decodes, nothing is wider than the window,
+/// nothing on the console.
+fn decodes_fits_and_logs_nothing(html: &str, dir: &Path) {
     let images = html.matches("<img ").count();
     // Mode shapes, road input, engine vs linear, FRF, comfort.
     assert_eq!(images, 5);
     for width in [800, 1280] {
-        let seen = open_in_chromium(&html, width, dir.path());
+        let seen = open_in_chromium(html, width, dir);
         let r = &seen.record;
         // The window less its scroll bar.
         let inner = r["width"].as_u64().unwrap();
