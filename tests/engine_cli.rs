@@ -30,7 +30,10 @@ fn json_summary_has_the_interface_keys_in_order() {
     assert!(!lift.is_empty());
     for l in lift {
         // The first keys, then `touches` (added: brief contacts inside the lift-off).
-        assert_eq!(keys(l), ["wheel", "start_s", "end_s", "max_gap_m", "touches"]);
+        assert_eq!(
+            keys(l),
+            ["wheel", "start_s", "end_s", "max_gap_m", "touches"]
+        );
         assert!(["front", "rear"].contains(&l["wheel"].as_str().unwrap()));
     }
     assert!((v["min_speed_kmh"].as_f64().unwrap() - 20.0).abs() < 0.01);
