@@ -426,3 +426,45 @@ fn tyre_keys_sweep() {
     let peak = results.metric("engine_peak_heave_m");
     assert!(peak[0] != peak[1], "the tyre changes the ride: {peak:?}");
 }
+
+/// The validity map draws the points whose engine diverged apart: dark cells with a white
+/// cross, and their own legend row. On the car with tyres the rig turns the car over a
+/// 37.5–40 cm log at 20 km/h (docs/sweeps.md), not at 30 km/h; the rigid-wheel car, over the
+/// same logs, does not diverge and its map has no such cell.
+#[test]
+fn diverged_points_are_drawn_apart_on_the_validity_map() {
+    /// The fill of a diverged cell (`sweep::figure`), RGB: no viridis colour or grey text
+    /// pixel has it.
+    const DIVERGED: [u8; 3] = [40, 40, 48];
+    let dir = tempfile::tempdir().unwrap();
+    let mut counts = Vec::new();
+    for (scene, diverged) in [
+        ("validity-map-4dof.toml", [1.0, 1.0, 0.0, 0.0]),
+        ("validity-map.toml", [0.0; 4]),
+    ] {
+        let png = dir.path().join(format!("{scene}.png"));
+        let out = halfcar(&[
+            "sweep",
+            scene_path(scene).to_str().unwrap(),
+            "--set",
+            "run.speed_kmh=20,30",
+            "--set",
+            "obstacle.0.diameter_m=0.375,0.4",
+            "--no-timing",
+            "--plot",
+            png.to_str().unwrap(),
+        ]);
+        let (header, rows) = parse_csv(&ok(&out));
+        assert_eq!(column(&header, &rows, "diverged"), diverged, "{scene}");
+        let image = image::load_from_memory(&std::fs::read(&png).unwrap())
+            .unwrap()
+            .to_rgb8();
+        let dark = image.pixels().filter(|p| p.0 == DIVERGED).count();
+        counts.push((dark, image.width() as usize * image.height() as usize));
+    }
+    let (dark, all) = counts[0];
+    // Two of four cells: about a third of the picture (the rest is the title, the axes, the
+    // side panel), less the white crosses.
+    assert!(dark > all / 6 && dark < all / 2, "{dark} of {all} pixels");
+    assert_eq!(counts[1].0, 0, "no diverged point, no dark cell");
+}

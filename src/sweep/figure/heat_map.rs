@@ -1,13 +1,16 @@
 //! The heat map of two swept keys: a cell per point coloured by the metric, grey with a cross
-//! where it is NaN, red hatching where a wheel lifts off, the `linear_valid` boundary, a dot
-//! on valid cells, and a side panel with the colour bar and the legend.
+//! where it is NaN, dark with a white cross where the engine diverged, red hatching where a
+//! wheel lifts off, the `linear_valid` boundary, a dot on valid cells, and a side panel with
+//! the colour bar and the legend.
 //!
 //! Every swept value gets a column (or row) of the same width, labelled with the value: a
 //! sweep over 2, 3, 4, 5, 6, 8 … 30 km/h gives its slow end, where the linear model holds, as
 //! much room as the rest.
 
 use super::scale::{display_factor, viridis, Scale};
-use super::{label_of, Chart, SweepFigure, BOUNDARY, LIFT_OFF, LIFT_OFF_GAP_M, NAN_GREY};
+use super::{label_of, Chart, SweepFigure, BOUNDARY, DIVERGED, LIFT_OFF, LIFT_OFF_GAP_M, NAN_GREY};
+use crate::compare::CompareError;
+use crate::engine::EngineError;
 use crate::plot::{de, linear_ticks, log_ticks, tick};
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -134,7 +137,13 @@ impl SweepFigure<'_> {
         let (w, _) = root.dim_in_pixel();
         let (main, side) = root.split_horizontally(w.saturating_sub(260));
         let mut chart = self.heat_chart(&main, &cells, &scale)?;
-        draw_cells(&mut chart, &cells, &values, &scale)?;
+        let diverged: Vec<bool> = self
+            .results
+            .metric("diverged")
+            .iter()
+            .map(|d| *d == 1.0)
+            .collect();
+        draw_cells(&mut chart, &cells, &values, &diverged, &scale)?;
         // Hatched wherever a wheel lifts off, so lift-off shows in every cell it happens in,
         // under the validity boundary as much as beside it.
         chart
@@ -208,7 +217,31 @@ impl SweepFigure<'_> {
         let (_, h) = side.dim_in_pixel();
         let (bar, legend) = side.split_vertically(h * 62 / 100);
         self.colour_bar(&bar, scale)?;
-        draw_marks_legend(&legend)
+        draw_marks_legend(&legend, self.diverged_label())
+    }
+
+    /// The legend's words for the diverged cells; `None` when no point diverged. A chassis
+    /// past 90° is the engine's usual reason on a log (the rig drags the body over it).
+    fn diverged_label(&self) -> Option<&'static str> {
+        let reasons: Vec<&str> = self
+            .results
+            .rows
+            .iter()
+            .filter_map(|r| match &r.outcome {
+                Err(CompareError::Engine(EngineError::Diverged { what, .. })) => {
+                    Some(what.as_str())
+                }
+                Err(_) => Some(""),
+                Ok(_) => None,
+            })
+            .collect();
+        if reasons.is_empty() {
+            None
+        } else if reasons.iter().all(|w| w.starts_with("turned over")) {
+            Some("diverged: the car turned over")
+        } else {
+            Some("diverged: the engine stopped")
+        }
     }
 
     /// The colour bar of `scale`, ticked in the metric's values (percent for the NRMSEs) at
@@ -285,18 +318,22 @@ fn bar_ticks(scale: &Scale) -> Vec<f64> {
         .collect()
 }
 
-/// The cells, coloured by value, and a cross over each NaN cell.
+/// The cells, coloured by value, and a cross over each NaN cell: grey, or dark with a white
+/// cross where the engine diverged.
 fn draw_cells<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
     cells: &Cells,
     values: &[f64],
+    diverged: &[bool],
     scale: &Scale,
 ) -> Result<(), String> {
     chart
         .draw_series(cells.all().map(|(i, j)| {
-            let v = values[cells.at(i, j)];
-            let colour = if v.is_finite() {
-                viridis(scale.unit(v))
+            let k = cells.at(i, j);
+            let colour = if diverged[k] {
+                DIVERGED
+            } else if values[k].is_finite() {
+                viridis(scale.unit(values[k]))
             } else {
                 NAN_GREY
             };
@@ -304,9 +341,14 @@ fn draw_cells<DB: DrawingBackend>(
         }))
         .map_err(de)?;
     for (i, j) in cells.all() {
-        if !values[cells.at(i, j)].is_finite() {
+        let k = cells.at(i, j);
+        if !values[k].is_finite() {
             let [(x0, y0), (x1, y1)] = cells.rect(i, j);
-            let style = BLACK.mix(0.5).stroke_width(1);
+            let style = if diverged[k] {
+                WHITE.stroke_width(2)
+            } else {
+                BLACK.mix(0.5).stroke_width(1)
+            };
             chart
                 .draw_series([
                     PathElement::new(vec![(x0, y0), (x1, y1)], style),
@@ -319,15 +361,23 @@ fn draw_cells<DB: DrawingBackend>(
 }
 
 /// The legend of the heat map's marks: the validity boundary, the valid dot, the lift-off
-/// line and the NaN cell.
-fn draw_marks_legend<DB: DrawingBackend>(legend: &DrawingArea<DB, Shift>) -> Result<(), String> {
+/// line and the NaN cell; where points diverged (`diverged`, their words), the NaN cell and
+/// the diverged cell apart.
+fn draw_marks_legend<DB: DrawingBackend>(
+    legend: &DrawingArea<DB, Shift>,
+    diverged: Option<&str>,
+) -> Result<(), String> {
     let font = ("sans-serif", 14).into_font();
-    let rows: [(&str, u8); 4] = [
+    let mut rows: Vec<(&str, u8)> = vec![
         ("linear model valid: boundary", 0),
         ("white dot: linear model valid", 1),
         ("hatched: a wheel lifts off > 1 mm", 2),
         ("NaN / diverged", 3),
     ];
+    if let Some(text) = diverged {
+        rows[3].0 = "NaN";
+        rows.push((text, 4));
+    }
     for (k, (text, kind)) in rows.iter().enumerate() {
         let y = 20 + 28 * k as i32;
         match kind {
@@ -350,16 +400,76 @@ fn draw_marks_legend<DB: DrawingBackend>(legend: &DrawingArea<DB, Shift>) -> Res
                     ))
                 })
                 .map_err(de)?,
-            _ => legend
+            3 => legend
                 .draw(&Rectangle::new(
                     [(12, y - 8), (38, y + 8)],
                     NAN_GREY.filled(),
                 ))
                 .map_err(de)?,
+            _ => {
+                legend
+                    .draw(&Rectangle::new(
+                        [(12, y - 8), (38, y + 8)],
+                        DIVERGED.filled(),
+                    ))
+                    .map_err(de)?;
+                for (a, b) in [((12, y - 8), (38, y + 8)), ((12, y + 8), (38, y - 8))] {
+                    legend
+                        .draw(&PathElement::new(vec![a, b], WHITE.stroke_width(2)))
+                        .map_err(de)?;
+                }
+            }
         }
         legend
             .draw(&Text::new(text.to_string(), (48, y - 8), font.clone()))
             .map_err(de)?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sweep::{PointResult, SweepResults};
+
+    fn diverged(what: &str) -> PointResult {
+        PointResult {
+            index: 0,
+            values: vec![1.0],
+            outcome: Err(CompareError::Engine(EngineError::Diverged {
+                t_s: 1.0,
+                body: "chassis",
+                what: what.into(),
+            })),
+        }
+    }
+
+    /// The legend names what diverged: a car that turned over, when every diverged point
+    /// did (the engine's words, `engine::divergence`), else the engine stopping.
+    #[test]
+    fn the_legend_says_why_points_diverged() {
+        let label = |rows: Vec<PointResult>| {
+            let results = SweepResults {
+                keys: vec!["k".into()],
+                rows,
+            };
+            SweepFigure {
+                title: "t",
+                axes: &[],
+                metric: "nrmse_pitch",
+                results: &results,
+            }
+            .diverged_label()
+        };
+        let over = "turned over: pitch -90.1° is past 90° (the half car has no body to land on)";
+        assert_eq!(
+            label(vec![diverged(over), diverged(over)]),
+            Some("diverged: the car turned over")
+        );
+        assert_eq!(
+            label(vec![diverged(over), diverged("sank 0.1 m into the road")]),
+            Some("diverged: the engine stopped")
+        );
+        assert_eq!(label(Vec::new()), None);
+    }
 }

@@ -2,8 +2,8 @@
 //! boundary on it (the validity map) and lift-off hatched; for one key a line plot.
 //!
 //! A metric whose finite values are all positive and span a factor of 100 or more is coloured
-//! (or plotted) on a log scale; the NRMSEs are labelled in percent. NaN cells (a diverged
-//! engine, an unsettled response) are grey with a cross. A cell is hatched where the largest
+//! (or plotted) on a log scale; the NRMSEs are labelled in percent. NaN cells (an unsettled
+//! response) are grey with a cross, diverged points dark with a white cross. A cell is hatched where the largest
 //! wheel-to-road gap passes [`LIFT_OFF_GAP_M`].
 //!
 //! - `scale.rs`: the colour (or y) scale, tick labels, cell edges, units of names;
@@ -41,6 +41,8 @@ pub struct SweepFigure<'a> {
 pub const LIFT_OFF_GAP_M: f64 = 0.001;
 
 const NAN_GREY: RGBColor = RGBColor(190, 190, 190);
+/// A point whose engine diverged: darker than any viridis colour, so it reads apart.
+const DIVERGED: RGBColor = RGBColor(40, 40, 48);
 const BOUNDARY: RGBColor = RGBColor(0, 0, 0);
 const LIFT_OFF: RGBColor = RGBColor(230, 30, 60);
 
