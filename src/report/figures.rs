@@ -216,16 +216,16 @@ fn draw_hubs<DB: DrawingBackend>(
 }
 
 /// "bounce mode, 2.765 Hz — node 1.234 m ahead of CG"; "front_wheel_hop mode, 15.107 Hz —
-/// 99.6 % of its energy in the front wheel".
+/// 99.6 % of its energy in the wheel".
 fn mode_title(m: &Mode) -> String {
     let kind = m.kind.name();
     if !m.kind.is_body() {
-        let (share, wheel) = match m.kind {
-            ModeKind::FrontWheelHop => (m.energy_share[1], "front"),
-            _ => (m.energy_share[2], "rear"),
+        let share = match m.kind {
+            ModeKind::FrontWheelHop => m.energy_share[1],
+            _ => m.energy_share[2],
         };
         return format!(
-            "{kind} mode, {:.3} Hz — {:.1} % of its energy in the {wheel} wheel",
+            "{kind} mode, {:.3} Hz — {:.1} % of its energy in the wheel",
             m.frequency_hz,
             share * 100.0
         );
