@@ -13,11 +13,15 @@
 //!   types and no outputs (the arithmetic floor of the method);
 //! - `road_inputs`: building the pulse inputs (not part of the solve);
 //! - `respond`: both.
+//! - `respond_streamed_summary`: what `halfcar linear --json` runs and its `solve_us` times
+//!   (with the road inputs, which it reports apart as `inputs_us`): the stepper and the running
+//!   summary, no column kept.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use halfcar::linear::response::{
     respond, road_inputs, simulate, simulate_into, Discretization, LinearResponse,
 };
+use halfcar::linear::stream::respond_streamed;
 use halfcar::Scene;
 use nalgebra::{Vector2, Vector4};
 use std::hint::black_box;
@@ -81,6 +85,9 @@ fn bench(c: &mut Criterion) {
     });
     g.bench_function("road_inputs", |b| b.iter(|| road_inputs(black_box(&scene))));
     g.bench_function("respond", |b| b.iter(|| respond(black_box(&scene))));
+    g.bench_function("respond_streamed_summary", |b| {
+        b.iter(|| respond_streamed(black_box(&scene), false, &mut |_| {}).expect("responds"))
+    });
     g.finish();
 }
 

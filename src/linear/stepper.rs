@@ -187,20 +187,21 @@ impl<const N: usize, const S: usize> Chain<N, S> {
 }
 
 /// Σ a_j·b_j, summed as a balanced tree ((a₀b₀ + a₁b₁) + (a₂b₂ + a₃b₃)) + …, which lets the
-/// products run in parallel.
+/// products run in parallel. `S` is a power of two (4 or 8): halving in place adds the same
+/// pairs as splitting in halves, in a loop the compiler unrolls whole (a recursion over slices
+/// is not inlined, and cost 90 instructions a row).
 #[inline(always)]
 fn pairwise_dot<const S: usize>(a: &[f64; S], b: &[f64; S]) -> f64 {
-    fn tree(a: &[f64], b: &[f64]) -> f64 {
-        match a.len() {
-            1 => a[0] * b[0],
-            2 => a[0] * b[0] + a[1] * b[1],
-            n => {
-                let h = n / 2;
-                tree(&a[..h], &b[..h]) + tree(&a[h..], &b[h..])
-            }
+    const { assert!(S.is_power_of_two()) };
+    let mut v: [f64; S] = std::array::from_fn(|j| a[j] * b[j]);
+    let mut n = S;
+    while n > 1 {
+        n /= 2;
+        for i in 0..n {
+            v[i] = v[2 * i] + v[2 * i + 1];
         }
     }
-    tree(a, b)
+    v[0]
 }
 
 /// The paper's car's constants for its outputs.
