@@ -308,7 +308,8 @@ fn paper_front_flights(engine: &str) -> (Vec<serde_json::Value>, Vec<String>) {
     (front, reasons)
 }
 
-/// Leaving the paper's 0.4 m spike, the uncorrected engine (`spin_correction = false`: the
+/// Leaving the paper's 0.4 m spike at 4 solver iterations, the uncorrected engine
+/// (`spin_correction = false`: the
 /// contact reads the rise of a point carried round by the spinning wheel as a gap,
 /// docs/performance.md) breaks the front contact five times in 15 ms (0.507, 0.510, 0.513,
 /// 0.516, then 0.522 s for the long flight), touching down for 1–4 steps in between. The merge
@@ -319,7 +320,8 @@ fn paper_front_flights(engine: &str) -> (Vec<serde_json::Value>, Vec<String>) {
 fn front_wheel_chatter_on_the_paper_pulse_is_one_bounce() {
     let span =
         |l: &serde_json::Value| (l["start_s"].as_f64().unwrap(), l["end_s"].as_f64().unwrap());
-    let (front, lines) = paper_front_flights("[engine]\nspin_correction = false\n");
+    let (front, lines) =
+        paper_front_flights("[engine]\nspin_correction = false\nsolver_iterations = 4\n");
     assert_eq!(front.len(), 2, "{front:?}");
     let (hop, bounce) = (span(&front[0]), span(&front[1]));
     assert!(hop.0 > 0.45 && hop.1 < 0.47, "{hop:?}");

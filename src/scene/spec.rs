@@ -168,7 +168,7 @@ pub struct EngineSpec {
     pub wheel_width_m: Option<f64>,
     /// Tyre–road friction coefficient (>= 0). Default 1.0.
     pub friction: Option<f64>,
-    /// Solver iterations per step (1 to 64). Default 4.
+    /// Solver iterations per step (1 to 64). Default 1; 3 for a car with tyres.
     pub solver_iterations: Option<i64>,
     /// Stabilization passes per solver iteration (0 to 64). Default 1.
     pub stabilization_iterations: Option<i64>,

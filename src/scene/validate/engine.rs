@@ -4,9 +4,13 @@ use super::bounds::{check_int, check_opt, choice, limits};
 use crate::scene::spec::EngineSpec;
 use crate::scene::{Drive, EngineSettings, SceneError, WheelShape};
 
-/// The engine settings of `raw`, defaults where a key (or the whole table) is absent.
-pub(super) fn engine(raw: Option<&EngineSpec>) -> Result<EngineSettings, SceneError> {
-    let d = EngineSettings::default();
+/// The engine settings of `raw`, defaults where a key (or the whole table) is absent: those
+/// of a car with tyres when `has_tyres`.
+pub(super) fn engine(
+    raw: Option<&EngineSpec>,
+    has_tyres: bool,
+) -> Result<EngineSettings, SceneError> {
+    let d = EngineSettings::default_for(has_tyres);
     let Some(e) = raw else {
         return Ok(d);
     };

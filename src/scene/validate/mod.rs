@@ -68,7 +68,7 @@ pub(crate) fn validate(
         .enumerate()
         .map(|(i, o)| obstacle(i, o, &vehicle, &run, profiles))
         .collect::<Result<Vec<_>, _>>()?;
-    let engine = engine::engine(spec.engine.as_ref())?;
+    let engine = engine::engine(spec.engine.as_ref(), vehicle.has_tyres())?;
     Ok(Scene {
         name: spec.name.clone(),
         vehicle,
