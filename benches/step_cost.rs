@@ -1,6 +1,7 @@
-//! Step cost of the engine model: the 40 cm log scene (scenes/baja-log.toml) at 1, 2, 4 and
-//! 8 solver iterations, the default against the fast settings, and ball against cylinder
-//! wheels. One criterion iteration is one
+//! Step cost of the engine model: the 40 cm log scene at its default settings for the 2-DOF
+//! car (scenes/baja-log.toml) and the 4-DOF car (scenes/baja-4dof.toml), the 2-DOF car at 1, 2,
+//! 4 and 8 solver iterations, Rapier's defaults against the project's, and ball against
+//! cylinder wheels. One criterion iteration is one
 //! `Simulation::step` (world step plus probes); the world is rebuilt, untimed, when a run
 //! ends. Compare with benches/peers/mujoco_step.py in the same session.
 
@@ -10,6 +11,17 @@ use halfcar::scene::{Scene, SceneDocument};
 use std::time::{Duration, Instant};
 
 const LOG: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/baja-log.toml");
+const LOG_4DOF: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/baja-4dof.toml");
+
+/// Both cars at their default settings: the figures docs/performance.md sets beside MuJoCo's.
+fn defaults(c: &mut Criterion) {
+    let mut group = c.benchmark_group("log_step_default");
+    for (name, path) in [("2dof", LOG), ("4dof", LOG_4DOF)] {
+        let scene = Scene::load(path).expect("the log scene loads");
+        group.bench_function(name, |b| b.iter_custom(|iters| time_steps(&scene, iters)));
+    }
+    group.finish();
+}
 
 /// The log scene with `[engine]` values set.
 fn log_scene(values: &[(&str, f64)]) -> Scene {
@@ -47,13 +59,12 @@ fn solver_iterations(c: &mut Criterion) {
     group.finish();
 }
 
-/// The settings docs/performance.md compares with MuJoCo: Rapier's defaults (4 iterations, 1
-/// stabilization pass) against the cheapest that pass every accuracy test
-/// (`tests/engine.rs`, `fast_settings_keep_the_accuracy`: 1 iteration, Rapier's one
-/// stabilization pass).
+/// Rapier's defaults (4 iterations, 1 stabilization pass) against the project's for the 2-DOF
+/// car, the cheapest that pass every accuracy test (`tests/engine.rs`,
+/// `fast_settings_keep_the_accuracy`: 1 iteration, Rapier's one stabilization pass).
 fn settings(c: &mut Criterion) {
     let mut group = c.benchmark_group("log_step_settings");
-    for (name, iterations, stabilization) in [("default_4_1", 4, 1), ("fast_1_1", 1, 1)] {
+    for (name, iterations, stabilization) in [("rapier_4_1", 4, 1), ("default_1_1", 1, 1)] {
         let scene = log_scene(&[
             ("engine.solver_iterations", iterations as f64),
             ("engine.stabilization_iterations", stabilization as f64),
@@ -65,7 +76,7 @@ fn settings(c: &mut Criterion) {
     let text = std::fs::read_to_string(LOG).expect("scenes/baja-log.toml reads")
         + "\n[engine]\nsolver_iterations = 1\nspin_correction = false\n";
     let scene = Scene::from_toml_str(&text, LOG.as_ref()).expect("the bench scene is valid");
-    group.bench_function("fast_1_1_without_spin_correction", |b| {
+    group.bench_function("default_1_1_without_spin_correction", |b| {
         b.iter_custom(|iters| time_steps(&scene, iters))
     });
     group.finish();
@@ -89,6 +100,6 @@ criterion_group! {
     config = Criterion::default()
         .warm_up_time(Duration::from_secs(1))
         .measurement_time(Duration::from_secs(3));
-    targets = settings, solver_iterations, wheel_shapes
+    targets = defaults, settings, solver_iterations, wheel_shapes
 }
 criterion_main!(benches);
