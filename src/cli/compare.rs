@@ -109,13 +109,10 @@ pub fn run(args: Args) -> Result<()> {
     };
     // Every sample streams to the recording and the CSV; only the figure needs the series.
     let mut write_error = None;
+    let tyres = scene.vehicle().has_tyres();
     let mut observe = |a: &AlignedSample| {
         if let Some(rec) = rec.as_mut() {
-            let linear = LinearPoint {
-                heave_m: a.linear.heave_m,
-                pitch_rad: a.linear.pitch_rad,
-            };
-            rec.observe(a.engine, Some(linear));
+            rec.observe(a.engine, Some(LinearPoint::of(a.linear, tyres)));
         }
         if let (Some(csv), None) = (csv.as_mut(), &write_error) {
             write_error = csv.row(&a.row()).err();

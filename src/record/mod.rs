@@ -85,6 +85,8 @@ mod scene3d;
 pub use messages::{Time, FRAME_TRANSFORM_SCHEMA, SCENE_UPDATE_SCHEMA};
 
 use crate::engine::Sample;
+use crate::linear::response::LinearResponse;
+use crate::linear::stepper::{LinearSample, LinearWheel};
 use crate::output::{AtomicFile, WriteError};
 use crate::scene::{Drive, Scene, WheelShape};
 use crate::vehicle::AxleId;
@@ -165,13 +167,23 @@ pub struct LinearTyrePoint {
 }
 
 impl LinearPoint {
+    /// The values of one streamed sample of the linear model; `has_tyres` for a car with tyres.
+    pub fn of(s: &LinearSample, has_tyres: bool) -> LinearPoint {
+        let tyre = |w: &LinearWheel| LinearTyrePoint {
+            hub_rise_m: w.hub_m,
+            tyre_deflection_m: w.tyre_deflection_m,
+            tyre_force_n: w.tyre_force_n,
+        };
+        LinearPoint {
+            heave_m: s.heave_m,
+            pitch_rad: s.pitch_rad,
+            tyres: has_tyres.then(|| s.wheels.each_ref().map(tyre)),
+        }
+    }
+
     /// The linear response's values at time `t_s` of a run stepped at `timestep_s` (sample
     /// k = round(t_s / timestep_s)); `None` when the response has no sample at that time.
-    pub fn at(
-        response: &crate::linear::response::LinearResponse,
-        t_s: f64,
-        timestep_s: f64,
-    ) -> Option<LinearPoint> {
+    pub fn at(response: &LinearResponse, t_s: f64, timestep_s: f64) -> Option<LinearPoint> {
         let k = (t_s / timestep_s).round();
         if k.is_nan() || k < 0.0 {
             return None;

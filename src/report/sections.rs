@@ -8,6 +8,7 @@ use super::{time_criteria, ComfortRun, Report, ReportError, COMFORT_SKIP_S, COMF
 use crate::compare::{linear_input_name, CompareFigure, ModelSummary};
 use crate::criteria::{ride_classes, Criterion};
 use crate::linear::frf::{notches_hz, FrequencyResponse};
+use crate::linear::summary::ResponseSummary;
 use crate::linear::validity::{self, TyreInterval};
 use crate::linear::Mode;
 use crate::plot;
@@ -698,6 +699,7 @@ fn tyre_warnings(h: &mut String, r: &Report, input: &str) {
     let m = &r.comparison.metrics;
     let v = &r.scene.vehicle;
     h.push_str("<h3>The linear model's own tyre warnings</h3>\n");
+    let summary = ResponseSummary::of(&r.comparison.linear, v);
     let warnings: Vec<(&TyreInterval, &str)> = m
         .linear_tyre_pulls
         .iter()
@@ -716,7 +718,7 @@ fn tyre_warnings(h: &mut String, r: &Report, input: &str) {
             AxleId::BOTH
                 .map(|a| format!(
                     "{:.1} mm {} against {:.1} mm",
-                    validity::max_tyre_deflection_m(&r.comparison.linear, a).unwrap_or(f64::NAN) * 1e3,
+                    summary.max_tyre_deflection_m(a).unwrap_or(f64::NAN) * 1e3,
                     a.name(),
                     v.axle(a).tyre.map_or(f64::NAN, |t| t.max_deflection_m) * 1e3
                 ))
