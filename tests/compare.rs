@@ -213,6 +213,16 @@ fn cli_json_plot_and_csv() {
         text.contains("linear model valid: no") && text.contains("airborne"),
         "{text}"
     );
+    assert!(text.contains("linear (env.)") && text.contains("NRMSE vs road envelope prediction"));
+
+    // The paper's scene feeds the linear model a prescribed pulse, not a road envelope.
+    let text = ok(&halfcar(&["compare", &scene_arg("baja-paper.toml")]));
+    assert!(
+        text.contains("linear (pulse)")
+            && text.contains("NRMSE vs prescribed pulse prediction")
+            && !text.contains("envelope"),
+        "{text}"
+    );
 }
 
 #[test]

@@ -185,15 +185,23 @@ pub fn to_json(m: &Metrics, engine: &EngineRun) -> serde_json::Value {
 
 fn print_summary(out: &mut dyn Write, scene: &Scene, m: &Metrics) -> std::io::Result<()> {
     writeln!(out, "{}\n", super::text::one_line(scene.name()))?;
+    // The linear model's input as it is: a prescribed pulse is not a road envelope.
+    let input = linear_input_name(scene);
+    let column = match input {
+        "road envelope" => "linear (env.)",
+        "prescribed pulse" => "linear (pulse)",
+        "free vibration" => "linear (free)",
+        _ => "linear (input)",
+    };
     writeln!(
         out,
-        "{:<30} {:>14} {:>14} {:>14}",
-        "", "engine", "linear (env.)", "linear (meas.)"
+        "{:<30} {:>15} {:>15} {:>15}",
+        "", "engine", column, "linear (meas.)"
     )?;
     let mut row = |name: &str, f: &dyn Fn(&halfcar::compare::ModelSummary) -> String| {
         writeln!(
             out,
-            "{:<30} {:>14} {:>14} {:>14}",
+            "{:<30} {:>15} {:>15} {:>15}",
             name,
             f(&m.engine),
             f(&m.linear),
@@ -212,7 +220,7 @@ fn print_summary(out: &mut dyn Write, scene: &Scene, m: &Metrics) -> std::io::Re
     })?;
     writeln!(
         out,
-        "\nNRMSE vs envelope prediction: heave {:.2} %, pitch {:.2} %",
+        "\nNRMSE vs {input} prediction: heave {:.2} %, pitch {:.2} %",
         m.nrmse_heave * 100.0,
         m.nrmse_pitch * 100.0
     )?;
