@@ -5,6 +5,7 @@
 //! Text uses DejaVu Sans, embedded in the binary (`assets/fonts`, Bitstream Vera / DejaVu
 //! licence), so figures look the same on any machine without system fonts.
 
+mod glyphs;
 mod smooth;
 
 pub(crate) use smooth::smooth_line;
@@ -71,7 +72,7 @@ pub fn format_of(path: &Path) -> Result<Format, PlotError> {
 fn register_fonts() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
-        let bytes: &'static [u8] = include_bytes!("../assets/fonts/DejaVuSans.ttf");
+        let bytes = glyphs::FONT_BYTES;
         // Registering an embedded, valid font cannot fail; if it did, text would be missing
         // and the drawing call reports it.
         let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, bytes);
@@ -105,7 +106,9 @@ pub fn png_bytes(size: (u32, u32), figure: &impl Figure) -> Result<Vec<u8>, Plot
     register_fonts();
     let mut rgb = vec![0u8; size.0 as usize * size.1 as usize * 3];
     {
-        let root = BitMapBackend::with_buffer(&mut rgb, size).into_drawing_area();
+        let root = glyphs::GlyphBackend::with_buffer(&mut rgb, size)
+            .map_err(draw_error)?
+            .into_drawing_area();
         figure.draw(&root).map_err(draw_error)?;
         root.present().map_err(|e| draw_error(e.to_string()))?;
     }
