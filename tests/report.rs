@@ -400,7 +400,10 @@ fn report_with_tyres_shows_wheel_hop_tyre_loads_and_tyre_warnings() {
         "labelled by their model"
     );
     assert!(verdict.contains("<tr><td>front</td><td>tyre force below 0: the tyre would pull on the road</td><td>0.400 – 0.510</td>"));
-    assert!(verdict.contains("airborne 100 % of the interval"));
+    assert!(verdict.contains(" N</td><td>airborne throughout</td>"));
+    // A rim-strike warning while the engine's wheel flies says so, not "0.0 mm".
+    assert!(verdict.contains(" mm</td><td>airborne throughout</td>"));
+    assert!(!verdict.contains("largest deflection 0.0 mm"));
     let at = verdict.find("largest deflection ").unwrap() + "largest deflection ".len();
     let engine_mm: f64 = verdict[at..at + verdict[at..].find(' ').unwrap()]
         .parse()

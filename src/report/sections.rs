@@ -746,29 +746,28 @@ fn tyre_warnings(h: &mut String, r: &Report, input: &str) {
                 .map(|(_, c)| *c)
                 .collect()
         };
+        // Where the linear tyre pulls, the engine's wheel is in the air, or not; where it
+        // passes the rim strike, the engine's stops at it, unless that wheel is in the air.
+        let contact = inside(&e.wheel(axle).contact);
+        let airborne = contact.iter().filter(|c| **c == 0.0).count();
+        let in_air = match (contact.len(), airborne) {
+            (0, _) => "—".to_string(),
+            (_, 0) => "on the road throughout".to_string(),
+            (n, a) if a == n => "airborne throughout".to_string(),
+            (n, a) => format!(
+                "airborne {:.0} % of the interval",
+                100.0 * a as f64 / n as f64
+            ),
+        };
         let (worst, engine) = match (w.min_force_n, w.max_deflection_m) {
-            (Some(f), _) => {
-                // Where the linear tyre pulls, the engine's wheel is in the air, or not.
-                let contact = inside(&e.wheel(axle).contact);
-                let airborne = contact.iter().filter(|c| **c == 0.0).count();
-                let engine = match (contact.len(), airborne) {
-                    (0, _) => "—".to_string(),
-                    (_, 0) => "on the road throughout".to_string(),
-                    (n, a) => format!(
-                        "airborne {:.0} % of the interval",
-                        100.0 * a as f64 / n as f64
-                    ),
-                };
-                (format!("{f:.0} N"), engine)
-            }
+            (Some(f), _) => (format!("{f:.0} N"), in_air),
             (None, Some(d)) => {
-                // Where the linear tyre passes the rim strike, the engine's stops at it.
                 let deflection = inside(&e.wheel(axle).tyre_deflection_m);
-                let engine = if deflection.is_empty() {
-                    "—".to_string()
+                let engine = if deflection.is_empty() || airborne == contact.len() {
+                    in_air
                 } else {
                     format!(
-                        "largest deflection {:.1} mm, against its rim stop at {:.1} mm",
+                        "largest deflection {:.1} mm, against its rim stop at {:.1} mm; {in_air}",
                         deflection.iter().fold(f64::NEG_INFINITY, |a, b| a.max(*b)) * 1e3,
                         v.axle(axle).tyre.map_or(f64::NAN, |t| t.max_deflection_m) * 1e3
                     )
