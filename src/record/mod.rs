@@ -394,6 +394,27 @@ impl<W: Write + Seek> Recorder<W> {
                 rotation: chassis.orientation,
             },
         )?;
+        for (child_frame_id, rel) in self.child_frames(s) {
+            self.write(
+                tf,
+                t_ns,
+                &FrameTransform {
+                    timestamp,
+                    parent_frame_id: FRAME_CHASSIS,
+                    child_frame_id,
+                    translation: rel.position,
+                    rotation: rel.orientation,
+                },
+            )?;
+        }
+        let signals = signals(s, linear, self.tyres, timestamp);
+        self.write(self.channels.signals, t_ns, &signals)?;
+        self.samples += 1;
+        Ok(())
+    }
+
+    /// The wheels' (and with tyres the hubs') poses in the chassis frame.
+    fn child_frames(&self, s: &Sample) -> Vec<(&'static str, axes::Pose)> {
         let (sin, cos) = s.chassis_pitch_rad.sin_cos();
         // A world point and angle in the chassis frame (halfcar axes), then mapped.
         let in_chassis = |x_m: f64, y_m: f64, angle_rad: f64| {
@@ -420,63 +441,7 @@ impl<W: Write + Seek> Recorder<W> {
                 frames.push((FRAME_HUBS[i], hub));
             }
         }
-        for (child_frame_id, rel) in frames {
-            self.write(
-                tf,
-                t_ns,
-                &FrameTransform {
-                    timestamp,
-                    parent_frame_id: FRAME_CHASSIS,
-                    child_frame_id,
-                    translation: rel.position,
-                    rotation: rel.orientation,
-                },
-            )?;
-        }
-        let tyres = self.tyres;
-        let wheel = |i: usize| {
-            let w = &s.wheels[i];
-            WheelSignals {
-                rise_m: w.rise_m,
-                deflection_m: w.deflection_m,
-                force_n: w.force_n,
-                contact: u8::from(w.in_contact),
-                normal_force_n: w.normal_force_n,
-                hub_rise_m: tyres.then_some(w.hub_rise_m),
-                tyre_deflection_m: tyres.then_some(w.tyre_deflection_m),
-                tyre_force_n: tyres.then_some(w.tyre_force_n),
-            }
-        };
-        let linear_tyre = |l: &LinearPoint, i: usize| {
-            l.tyres.map(|t| LinearWheelSignals {
-                hub_rise_m: t[i].hub_rise_m,
-                tyre_deflection_m: t[i].tyre_deflection_m,
-                tyre_force_n: t[i].tyre_force_n,
-            })
-        };
-        let signals = Signals {
-            timestamp,
-            t_s: s.t_s,
-            heave_m: s.heave_m,
-            pitch_rad: s.pitch_rad,
-            heave_velocity_m_s: s.heave_velocity_m_s,
-            pitch_velocity_rad_s: s.pitch_velocity_rad_s,
-            forward_speed_m_s: s.forward_speed_m_s,
-            drive_torque_nm: s.drive_torque_nm,
-            front: wheel(0),
-            rear: wheel(1),
-            linear: linear.map(|l| LinearSignals {
-                heave_m: l.heave_m,
-                pitch_rad: l.pitch_rad,
-                heave_difference_m: s.heave_m - l.heave_m,
-                pitch_difference_rad: s.pitch_rad - l.pitch_rad,
-                front: linear_tyre(&l, 0),
-                rear: linear_tyre(&l, 1),
-            }),
-        };
-        self.write(self.channels.signals, t_ns, &signals)?;
-        self.samples += 1;
-        Ok(())
+        frames
     }
 
     /// Encodes one message into the reused buffer and writes it.
@@ -627,5 +592,49 @@ impl RecordFile {
         let (file, stats) = self.recorder.finish()?;
         file.commit()?;
         Ok(stats)
+    }
+}
+
+/// The signals message of one sample, with the linear model's values if given.
+fn signals(s: &Sample, linear: Option<LinearPoint>, tyres: bool, timestamp: Time) -> Signals {
+    let wheel = |i: usize| {
+        let w = &s.wheels[i];
+        WheelSignals {
+            rise_m: w.rise_m,
+            deflection_m: w.deflection_m,
+            force_n: w.force_n,
+            contact: u8::from(w.in_contact),
+            normal_force_n: w.normal_force_n,
+            hub_rise_m: tyres.then_some(w.hub_rise_m),
+            tyre_deflection_m: tyres.then_some(w.tyre_deflection_m),
+            tyre_force_n: tyres.then_some(w.tyre_force_n),
+        }
+    };
+    let linear_tyre = |l: &LinearPoint, i: usize| {
+        l.tyres.map(|t| LinearWheelSignals {
+            hub_rise_m: t[i].hub_rise_m,
+            tyre_deflection_m: t[i].tyre_deflection_m,
+            tyre_force_n: t[i].tyre_force_n,
+        })
+    };
+    Signals {
+        timestamp,
+        t_s: s.t_s,
+        heave_m: s.heave_m,
+        pitch_rad: s.pitch_rad,
+        heave_velocity_m_s: s.heave_velocity_m_s,
+        pitch_velocity_rad_s: s.pitch_velocity_rad_s,
+        forward_speed_m_s: s.forward_speed_m_s,
+        drive_torque_nm: s.drive_torque_nm,
+        front: wheel(0),
+        rear: wheel(1),
+        linear: linear.map(|l| LinearSignals {
+            heave_m: l.heave_m,
+            pitch_rad: l.pitch_rad,
+            heave_difference_m: s.heave_m - l.heave_m,
+            pitch_difference_rad: s.pitch_rad - l.pitch_rad,
+            front: linear_tyre(&l, 0),
+            rear: linear_tyre(&l, 1),
+        }),
     }
 }

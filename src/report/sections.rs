@@ -731,51 +731,8 @@ fn tyre_warnings(h: &mut String, r: &Report, input: &str) {
         "<p>Fed the {input}, the linear model's tyres do what no tyre can. Where they do, the model predicts its own invalidity, whatever the engine says.</p>"
     );
     h.push_str("<table><tr><th>tyre</th><th>warning</th><th>from – to, s</th><th>worst</th><th>the engine's tyre in the same interval</th></tr>\n");
-    let e = &r.comparison.engine;
     for (w, what) in warnings {
-        let axle = if w.wheel == "front" {
-            AxleId::Front
-        } else {
-            AxleId::Rear
-        };
-        let inside = |column: &[f64]| -> Vec<f64> {
-            e.t_s
-                .iter()
-                .zip(column)
-                .filter(|(t, _)| **t >= w.start_s && **t <= w.end_s)
-                .map(|(_, c)| *c)
-                .collect()
-        };
-        // Where the linear tyre pulls, the engine's wheel is in the air, or not; where it
-        // passes the rim strike, the engine's stops at it, unless that wheel is in the air.
-        let contact = inside(&e.wheel(axle).contact);
-        let airborne = contact.iter().filter(|c| **c == 0.0).count();
-        let in_air = match (contact.len(), airborne) {
-            (0, _) => "—".to_string(),
-            (_, 0) => "on the road throughout".to_string(),
-            (n, a) if a == n => "airborne throughout".to_string(),
-            (n, a) => format!(
-                "airborne {:.0} % of the interval",
-                100.0 * a as f64 / n as f64
-            ),
-        };
-        let (worst, engine) = match (w.min_force_n, w.max_deflection_m) {
-            (Some(f), _) => (format!("{f:.0} N"), in_air),
-            (None, Some(d)) => {
-                let deflection = inside(&e.wheel(axle).tyre_deflection_m);
-                let engine = if deflection.is_empty() || airborne == contact.len() {
-                    in_air
-                } else {
-                    format!(
-                        "largest deflection {:.1} mm, against its rim stop at {:.1} mm; {in_air}",
-                        deflection.iter().fold(f64::NEG_INFINITY, |a, b| a.max(*b)) * 1e3,
-                        v.axle(axle).tyre.map_or(f64::NAN, |t| t.max_deflection_m) * 1e3
-                    )
-                };
-                (format!("{:.1} mm", d * 1e3), engine)
-            }
-            _ => ("—".to_string(), "—".to_string()),
-        };
+        let (worst, engine) = beside_the_engine(r, w);
         let _ = writeln!(
             h,
             "<tr><td>{}</td><td>{what}</td><td>{:.3} – {:.3}</td><td>{worst}</td><td>{engine}</td></tr>",
@@ -783,4 +740,52 @@ fn tyre_warnings(h: &mut String, r: &Report, input: &str) {
         );
     }
     h.push_str("</table>\n");
+}
+
+/// A tyre warning's worst value, and what the engine's tyre did in the same interval.
+fn beside_the_engine(r: &Report, w: &TyreInterval) -> (String, String) {
+    let (e, v) = (&r.comparison.engine, &r.scene.vehicle);
+    let axle = if w.wheel == "front" {
+        AxleId::Front
+    } else {
+        AxleId::Rear
+    };
+    let inside = |column: &[f64]| -> Vec<f64> {
+        e.t_s
+            .iter()
+            .zip(column)
+            .filter(|(t, _)| **t >= w.start_s && **t <= w.end_s)
+            .map(|(_, c)| *c)
+            .collect()
+    };
+    // Where the linear tyre pulls, the engine's wheel is in the air, or not; where it
+    // passes the rim strike, the engine's stops at it, unless that wheel is in the air.
+    let contact = inside(&e.wheel(axle).contact);
+    let airborne = contact.iter().filter(|c| **c == 0.0).count();
+    let in_air = match (contact.len(), airborne) {
+        (0, _) => "—".to_string(),
+        (_, 0) => "on the road throughout".to_string(),
+        (n, a) if a == n => "airborne throughout".to_string(),
+        (n, a) => format!(
+            "airborne {:.0} % of the interval",
+            100.0 * a as f64 / n as f64
+        ),
+    };
+    match (w.min_force_n, w.max_deflection_m) {
+        (Some(f), _) => (format!("{f:.0} N"), in_air),
+        (None, Some(d)) => {
+            let deflection = inside(&e.wheel(axle).tyre_deflection_m);
+            let engine = if deflection.is_empty() || airborne == contact.len() {
+                in_air
+            } else {
+                format!(
+                    "largest deflection {:.1} mm, against its rim stop at {:.1} mm; {in_air}",
+                    deflection.iter().fold(f64::NEG_INFINITY, |a, b| a.max(*b)) * 1e3,
+                    v.axle(axle).tyre.map_or(f64::NAN, |t| t.max_deflection_m) * 1e3
+                )
+            };
+            (format!("{:.1} mm", d * 1e3), engine)
+        }
+        _ => ("—".to_string(), "—".to_string()),
+    }
 }
