@@ -109,13 +109,10 @@ pub fn run(args: Args) -> Result<()> {
     };
     // Every sample streams to the recording and the CSV; only the figure needs the series.
     let mut write_error = None;
+    let tyres = scene.vehicle().has_tyres();
     let mut observe = |a: &AlignedSample| {
         if let Some(rec) = rec.as_mut() {
-            let linear = LinearPoint {
-                heave_m: a.linear.heave_m,
-                pitch_rad: a.linear.pitch_rad,
-            };
-            rec.observe(a.engine, Some(linear));
+            rec.observe(a.engine, Some(LinearPoint::of(a.linear, tyres)));
         }
         if let (Some(csv), None) = (csv.as_mut(), &write_error) {
             write_error = csv.row(&a.row()).err();
@@ -188,15 +185,23 @@ pub fn to_json(m: &Metrics, engine: &EngineRun) -> serde_json::Value {
 
 fn print_summary(out: &mut dyn Write, scene: &Scene, m: &Metrics) -> std::io::Result<()> {
     writeln!(out, "{}\n", super::text::one_line(scene.name()))?;
+    // The linear model's input as it is: a prescribed pulse is not a road envelope.
+    let input = linear_input_name(scene);
+    let column = match input {
+        "road envelope" => "linear (env.)",
+        "prescribed pulse" => "linear (pulse)",
+        "free vibration" => "linear (free)",
+        _ => "linear (input)",
+    };
     writeln!(
         out,
-        "{:<30} {:>14} {:>14} {:>14}",
-        "", "engine", "linear (env.)", "linear (meas.)"
+        "{:<30} {:>15} {:>15} {:>15}",
+        "", "engine", column, "linear (meas.)"
     )?;
     let mut row = |name: &str, f: &dyn Fn(&halfcar::compare::ModelSummary) -> String| {
         writeln!(
             out,
-            "{:<30} {:>14} {:>14} {:>14}",
+            "{:<30} {:>15} {:>15} {:>15}",
             name,
             f(&m.engine),
             f(&m.linear),
@@ -215,7 +220,7 @@ fn print_summary(out: &mut dyn Write, scene: &Scene, m: &Metrics) -> std::io::Re
     })?;
     writeln!(
         out,
-        "\nNRMSE vs envelope prediction: heave {:.2} %, pitch {:.2} %",
+        "\nNRMSE vs {input} prediction: heave {:.2} %, pitch {:.2} %",
         m.nrmse_heave * 100.0,
         m.nrmse_pitch * 100.0
     )?;

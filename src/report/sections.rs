@@ -8,6 +8,7 @@ use super::{time_criteria, ComfortRun, Report, ReportError, COMFORT_SKIP_S, COMF
 use crate::compare::{linear_input_name, CompareFigure, ModelSummary};
 use crate::criteria::{ride_classes, Criterion};
 use crate::linear::frf::{notches_hz, FrequencyResponse};
+use crate::linear::summary::ResponseSummary;
 use crate::linear::validity::{self, TyreInterval};
 use crate::linear::Mode;
 use crate::plot;
@@ -698,6 +699,7 @@ fn tyre_warnings(h: &mut String, r: &Report, input: &str) {
     let m = &r.comparison.metrics;
     let v = &r.scene.vehicle;
     h.push_str("<h3>The linear model's own tyre warnings</h3>\n");
+    let summary = ResponseSummary::of(&r.comparison.linear, v);
     let warnings: Vec<(&TyreInterval, &str)> = m
         .linear_tyre_pulls
         .iter()
@@ -716,7 +718,7 @@ fn tyre_warnings(h: &mut String, r: &Report, input: &str) {
             AxleId::BOTH
                 .map(|a| format!(
                     "{:.1} mm {} against {:.1} mm",
-                    validity::max_tyre_deflection_m(&r.comparison.linear, a).unwrap_or(f64::NAN) * 1e3,
+                    summary.max_tyre_deflection_m(a).unwrap_or(f64::NAN) * 1e3,
                     a.name(),
                     v.axle(a).tyre.map_or(f64::NAN, |t| t.max_deflection_m) * 1e3
                 ))
@@ -729,52 +731,8 @@ fn tyre_warnings(h: &mut String, r: &Report, input: &str) {
         "<p>Fed the {input}, the linear model's tyres do what no tyre can. Where they do, the model predicts its own invalidity, whatever the engine says.</p>"
     );
     h.push_str("<table><tr><th>tyre</th><th>warning</th><th>from – to, s</th><th>worst</th><th>the engine's tyre in the same interval</th></tr>\n");
-    let e = &r.comparison.engine;
     for (w, what) in warnings {
-        let axle = if w.wheel == "front" {
-            AxleId::Front
-        } else {
-            AxleId::Rear
-        };
-        let inside = |column: &[f64]| -> Vec<f64> {
-            e.t_s
-                .iter()
-                .zip(column)
-                .filter(|(t, _)| **t >= w.start_s && **t <= w.end_s)
-                .map(|(_, c)| *c)
-                .collect()
-        };
-        let (worst, engine) = match (w.min_force_n, w.max_deflection_m) {
-            (Some(f), _) => {
-                // Where the linear tyre pulls, the engine's wheel is in the air, or not.
-                let contact = inside(&e.wheel(axle).contact);
-                let airborne = contact.iter().filter(|c| **c == 0.0).count();
-                let engine = match (contact.len(), airborne) {
-                    (0, _) => "—".to_string(),
-                    (_, 0) => "on the road throughout".to_string(),
-                    (n, a) => format!(
-                        "airborne {:.0} % of the interval",
-                        100.0 * a as f64 / n as f64
-                    ),
-                };
-                (format!("{f:.0} N"), engine)
-            }
-            (None, Some(d)) => {
-                // Where the linear tyre passes the rim strike, the engine's stops at it.
-                let deflection = inside(&e.wheel(axle).tyre_deflection_m);
-                let engine = if deflection.is_empty() {
-                    "—".to_string()
-                } else {
-                    format!(
-                        "largest deflection {:.1} mm, against its rim stop at {:.1} mm",
-                        deflection.iter().fold(f64::NEG_INFINITY, |a, b| a.max(*b)) * 1e3,
-                        v.axle(axle).tyre.map_or(f64::NAN, |t| t.max_deflection_m) * 1e3
-                    )
-                };
-                (format!("{:.1} mm", d * 1e3), engine)
-            }
-            _ => ("—".to_string(), "—".to_string()),
-        };
+        let (worst, engine) = beside_the_engine(r, w);
         let _ = writeln!(
             h,
             "<tr><td>{}</td><td>{what}</td><td>{:.3} – {:.3}</td><td>{worst}</td><td>{engine}</td></tr>",
@@ -782,4 +740,52 @@ fn tyre_warnings(h: &mut String, r: &Report, input: &str) {
         );
     }
     h.push_str("</table>\n");
+}
+
+/// A tyre warning's worst value, and what the engine's tyre did in the same interval.
+fn beside_the_engine(r: &Report, w: &TyreInterval) -> (String, String) {
+    let (e, v) = (&r.comparison.engine, &r.scene.vehicle);
+    let axle = if w.wheel == "front" {
+        AxleId::Front
+    } else {
+        AxleId::Rear
+    };
+    let inside = |column: &[f64]| -> Vec<f64> {
+        e.t_s
+            .iter()
+            .zip(column)
+            .filter(|(t, _)| **t >= w.start_s && **t <= w.end_s)
+            .map(|(_, c)| *c)
+            .collect()
+    };
+    // Where the linear tyre pulls, the engine's wheel is in the air, or not; where it
+    // passes the rim strike, the engine's stops at it, unless that wheel is in the air.
+    let contact = inside(&e.wheel(axle).contact);
+    let airborne = contact.iter().filter(|c| **c == 0.0).count();
+    let in_air = match (contact.len(), airborne) {
+        (0, _) => "—".to_string(),
+        (_, 0) => "on the road throughout".to_string(),
+        (n, a) if a == n => "airborne throughout".to_string(),
+        (n, a) => format!(
+            "airborne {:.0} % of the interval",
+            100.0 * a as f64 / n as f64
+        ),
+    };
+    match (w.min_force_n, w.max_deflection_m) {
+        (Some(f), _) => (format!("{f:.0} N"), in_air),
+        (None, Some(d)) => {
+            let deflection = inside(&e.wheel(axle).tyre_deflection_m);
+            let engine = if deflection.is_empty() || airborne == contact.len() {
+                in_air
+            } else {
+                format!(
+                    "largest deflection {:.1} mm, against its rim stop at {:.1} mm; {in_air}",
+                    deflection.iter().fold(f64::NEG_INFINITY, |a, b| a.max(*b)) * 1e3,
+                    v.axle(axle).tyre.map_or(f64::NAN, |t| t.max_deflection_m) * 1e3
+                )
+            };
+            (format!("{:.1} mm", d * 1e3), engine)
+        }
+        _ => ("—".to_string(), "—".to_string()),
+    }
 }
