@@ -167,7 +167,7 @@ fn ten_thousand_bumps_finish() {
     assert!(v["peak_heave_m"].as_f64().unwrap().abs() > 1e-4);
 }
 
-/// A wheel of 1 µg: the contact cannot hold it against the suspension, and it used to fall
+/// A wheel of 1 mg: the contact cannot hold it against the suspension, and it used to fall
 /// 95 m through the road with exit 0.
 #[test]
 fn a_wheel_through_the_road_is_divergence() {
@@ -186,7 +186,7 @@ fn a_wheel_through_the_road_is_divergence() {
     );
 }
 
-/// A chassis of 1 µg on the paper's springs: the log throws it end over end.
+/// A chassis of 1 mg on the paper's springs: the log throws it end over end.
 #[test]
 fn a_chassis_turned_over_is_divergence() {
     let scene = paper_car(
@@ -195,6 +195,63 @@ fn a_chassis_turned_over_is_divergence() {
     )
     .replacen("mass_kg = 103.5", "mass_kg = 1e-6", 1);
     diverged(&on_scene("run", &scene, &[]), &["chassis turned over"]);
+}
+
+/// Values far below any vehicle's were once in range (a bound of "> 0"): a 1e-300 kg body
+/// printed NaN frequencies (`null` in `modes --json`), a 3.4e-241 kg wheel hung `modes` (its
+/// SVD spun), a 1e-77 m wheel hung `linear` (the envelope's scan stepped below the spacing
+/// of f64). From 1e-6 (kg, m, N/m) on, the derived values are finite; below, refused.
+#[test]
+fn vanishing_masses_lengths_and_stiffnesses_are_refused_with_their_key() {
+    let run = "[run]\nspeed_kmh = 20.0\nduration_s = 1.0\ntimestep_s = 0.001\n";
+    let body = paper_car(run).replacen("mass_kg = 103.5", "mass_kg = 1e-300", 1);
+    refused(
+        &on_scene("modes", &body, &[]),
+        &["`vehicle.mass_kg` = 1e-300", "allowed: 1e-6"],
+    );
+    let wheel = paper_car(run)
+        .replacen(
+            "cg_distance_m = 0.630",
+            "cg_distance_m = 0.630\nunsprung_mass_kg = 3.4e-241\ntyre_stiffness_n_per_m = 2e5",
+            1,
+        )
+        .replacen(
+            "cg_distance_m = 0.708",
+            "cg_distance_m = 0.708\nunsprung_mass_kg = 15.0\ntyre_stiffness_n_per_m = 2e5",
+            1,
+        );
+    refused(
+        &on_scene("modes", &wheel, &[]),
+        &[
+            "`vehicle.rear.unsprung_mass_kg` = 3.4e-241",
+            "allowed: 1e-6",
+        ],
+    );
+    let radius = format!(
+        "{}[[obstacle]]\nkind = \"washboard\"\nat_m = 1e-144\namplitude_m = 0.03\n\
+         wavelength_m = 1.0\ncount = 20\n",
+        paper_car(run).replacen(
+            "cg_distance_m = 0.630",
+            "cg_distance_m = 0.630\nwheel_radius_m = 1e-77",
+            1
+        )
+    );
+    refused(
+        &on_scene("linear", &radius, &[]),
+        &["`vehicle.rear.wheel_radius_m` = 1e-77", "allowed: 1e-6"],
+    );
+    let spring = paper_car(run).replacen(
+        "stiffness_n_per_m = 9859.46",
+        "stiffness_n_per_m = 1e-300",
+        1,
+    );
+    refused(
+        &on_scene("modes", &spring, &[]),
+        &[
+            "`vehicle.front.stiffness_n_per_m` = 1e-300",
+            "allowed: 1e-6",
+        ],
+    );
 }
 
 /// On a flat road the linear response is 0: its range is floored at 5 mm / 5 mrad, and the

@@ -212,7 +212,7 @@ fn nan_and_infinity() {
 fn out_of_range_names_key_value_and_range() {
     rejects(
         &edit("mass_kg = 103.5", "mass_kg = -5.0"),
-        &["`vehicle.mass_kg` = -5", "allowed: > 0"],
+        &["`vehicle.mass_kg` = -5", "allowed: 1e-6 to 100000"],
     );
     rejects(
         &edit("speed_kmh = 20.0", "speed_kmh = -1.0"),

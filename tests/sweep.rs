@@ -270,7 +270,11 @@ fn bad_set_input_is_refused_before_any_work() {
     refused(
         &f,
         &[speeds, "vehicle.mass_kg=100,-10"],
-        &["vehicle.mass_kg=-10", "out of range", "> 0"],
+        &[
+            "vehicle.mass_kg=-10",
+            "out of range",
+            "allowed: 1e-6 to 100000",
+        ],
     );
     refused(
         &f,

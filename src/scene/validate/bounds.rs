@@ -171,24 +171,27 @@ pub(super) fn choice<T: Copy>(
 pub(super) mod limits {
     use super::Bound;
 
-    /// A mass, kg: from a model car's wheel to a truck's half.
-    pub const MASS_KG: Bound = Bound::positive(1e5);
+    /// A mass, kg: from a model car's wheel to a truck's half; 1e-6 keeps the derived
+    /// values (sag, damping ratio, ride frequency) finite, as for the inertia.
+    pub const MASS_KG: Bound = Bound::between(1e-6, 1e5);
     /// A pitch inertia, kg·m²: 1e-6 keeps the eigenproblem clear of denormals.
     pub const INERTIA_KG_M2: Bound = Bound::between(1e-6, 1e7);
-    /// A length of the car (distances from the CG, heights, radii), m.
-    pub const CAR_LENGTH_M: Bound = Bound::positive(50.0);
+    /// A length of the car (distances from the CG, heights, radii), m: from 1 µm, which
+    /// keeps an axle's share of the mass (M·l/L) a normal number.
+    pub const CAR_LENGTH_M: Bound = Bound::between(1e-6, 50.0);
     /// A signed position on the car (the seat), m.
     pub const CAR_POSITION_M: Bound = Bound::any(50.0);
-    /// A spring stiffness, N/m: a tyre is 1e4–1e6.
-    pub const STIFFNESS_N_PER_M: Bound = Bound::positive(1e9);
+    /// A spring stiffness, N/m: a tyre is 1e4–1e6; from 1e-6, which keeps the static sag
+    /// (M·g/k) and the eq. 7 damping ratio finite.
+    pub const STIFFNESS_N_PER_M: Bound = Bound::between(1e-6, 1e9);
     /// A damping coefficient, N·s/m.
     pub const DAMPING_NS_PER_M: Bound = Bound::non_negative(1e7);
     /// A damping ratio.
     pub const DAMPING_RATIO: Bound = Bound::non_negative(100.0);
     /// A motion ratio (shock travel per wheel travel).
     pub const MOTION_RATIO: Bound = Bound::between(0.01, 100.0);
-    /// A travel or deflection, m.
-    pub const TRAVEL_M: Bound = Bound::positive(10.0);
+    /// A travel or deflection, m: from 1 µm, as the car's lengths.
+    pub const TRAVEL_M: Bound = Bound::between(1e-6, 10.0);
     /// Speed, km/h.
     pub const SPEED_KMH: Bound = Bound::non_negative(1000.0);
     /// A duration or a time, s.
