@@ -180,3 +180,40 @@ proptest! {
         }
     }
 }
+
+/// A car no solver resolves: a 3.4e-241 kg rear wheel (below the scenes' 1e-6 kg bound, so
+/// set here on a loaded car) under a 39 kg body. The damped modes' SVD once spun on it for
+/// ever; bounded like the other solvers, it is now an error.
+#[test]
+fn a_wheel_no_solver_resolves_is_an_error_not_a_hang() {
+    let text = r#"
+name = "a vanishing wheel"
+[vehicle]
+mass_kg = 39.26833086371594
+pitch_inertia_kg_m2 = 2958.59436981141
+[vehicle.front]
+cg_distance_m = 1.3381286719303327
+stiffness_n_per_m = 18812.086579909457
+damping_ns_per_m = 100.77553642829407
+unsprung_mass_kg = 15.177357755174292
+tyre_stiffness_n_per_m = 257987.27126530494
+[vehicle.rear]
+cg_distance_m = 0.4637581615391305
+spring_stiffness_n_per_m = 70190.78730905085
+damping_ratio = 0.1938160468975683
+unsprung_mass_kg = 1.0
+tyre_stiffness_n_per_m = 334422.5465127408
+[run]
+speed_kmh = 65.0
+duration_s = 1.0
+timestep_s = 0.001
+"#;
+    let scene = Scene::from_toml_str(text, std::path::Path::new("vanishing.toml")).unwrap();
+    let mut v = *scene.vehicle();
+    v.rear.tyre.as_mut().unwrap().unsprung_mass_kg = 3.37179953484049e-241;
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || tx.send(modes(&v).map(|_| ())));
+    // A hang guard many times the milliseconds it takes.
+    let got = rx.recv_timeout(std::time::Duration::from_secs(60));
+    assert!(matches!(got, Ok(Err(_))), "{got:?}");
+}

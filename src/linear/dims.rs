@@ -9,7 +9,7 @@ pub struct Size;
 
 /// Most iterations of an eigenvalue solver: it converges in tens for a half car; past this it
 /// has failed (a matrix no vehicle has), and says so instead of spinning.
-const MAX_EIGEN_ITERATIONS: usize = 10_000;
+pub(super) const MAX_EIGEN_ITERATIONS: usize = 10_000;
 
 /// Largest norm of a matrix handed to the exponential: scaling and squaring takes log2 of it
 /// in squarings, and a vehicle's A·h is far below this.

@@ -1,7 +1,7 @@
 //! Natural frequencies, mode shapes, oscillation centres and damped modes, for the 2-DOF and
 //! the 4-DOF car alike.
 
-use super::dims::{Eigenvalues, Size, SymmetricEigen};
+use super::dims::{Eigenvalues, Size, SymmetricEigen, MAX_EIGEN_ITERATIONS};
 use super::model::{HalfCarMatrices, Matrices, Matrices4};
 use super::LinearError;
 use crate::vehicle::Vehicle;
@@ -151,20 +151,25 @@ fn pencil<const N: usize>(
 }
 
 /// The null vector of the singular pencil Q(λ). For 2×2, from its row of larger norm (a, b):
-/// (−b, a); larger, the right singular vector of its smallest singular value.
-fn null_vector<const N: usize>(q: &SMatrix<Complex<f64>, N, N>) -> Vec<Complex<f64>> {
+/// (−b, a); larger, the right singular vector of its smallest singular value, `None` if the
+/// SVD does not converge: bounded like the other solvers (an unbounded one spun for ever on
+/// a 3.4e-241 kg wheel).
+fn null_vector<const N: usize>(q: &SMatrix<Complex<f64>, N, N>) -> Option<Vec<Complex<f64>>> {
     if N == 2 {
         let row_norm = |r: usize| q[(r, 0)].norm() + q[(r, 1)].norm();
         let r = if row_norm(0) >= row_norm(1) { 0 } else { 1 };
-        return vec![-q[(r, 1)], q[(r, 0)]];
+        return Some(vec![-q[(r, 1)], q[(r, 0)]]);
+    }
+    if !q.iter().all(|c| c.re.is_finite() && c.im.is_finite()) {
+        return None;
     }
     let q = nalgebra::DMatrix::from_fn(N, N, |i, j| q[(i, j)]);
-    let svd = q.svd(false, true);
-    let v_t = svd.v_t.expect("the SVD was asked for V^H");
+    let svd = q.try_svd(false, true, f64::EPSILON, MAX_EIGEN_ITERATIONS)?;
+    let v_t = svd.v_t?;
     let k = (0..N)
         .min_by(|&a, &b| svd.singular_values[a].total_cmp(&svd.singular_values[b]))
         .unwrap_or(0);
-    (0..N).map(|j| v_t[(k, j)].conj()).collect()
+    Some((0..N).map(|j| v_t[(k, j)].conj()).collect())
 }
 
 /// Roots of det(λ²M + λC + K) = 0, the damped modes, one per conjugate pair (Im λ >= 0),
@@ -183,12 +188,15 @@ where
         .filter(|l| l.im >= -1e-12)
         .map(|&l| {
             let lam = Complex::new(l.re, l.im.max(0.0));
-            DampedMode {
+            let shape = null_vector(&pencil(m, lam)).ok_or(LinearError::Eigen {
+                what: "damped modes",
+            })?;
+            Ok(DampedMode {
                 eigenvalue: lam,
-                shape: null_vector(&pencil(m, lam)),
-            }
+                shape,
+            })
         })
-        .collect();
+        .collect::<Result<_, LinearError>>()?;
     modes.sort_by(|a, b| a.natural_rad_s().total_cmp(&b.natural_rad_s()));
     Ok(modes)
 }
