@@ -254,6 +254,41 @@ fn vanishing_masses_lengths_and_stiffnesses_are_refused_with_their_key() {
     );
 }
 
+/// The paper's car over a 10 cm log with its pitch inertia shrunk toward 0: the pitch
+/// becomes a first-order lag (rate k_θ/c_θ, whatever J), so the response converges. Its
+/// state matrix times the step grows as 1/J; the exponential balances it, where J = 1e-6
+/// kg·m² (the bound) was refused as "cannot be exponentiated" and J = 3e-5 came out 0.9 %
+/// off. Measured: J = 1e-4 and 1e-6 differ by 1e-7 in heave, 4e-7 in pitch.
+#[test]
+fn a_body_of_vanishing_pitch_inertia_converges() {
+    let peaks = |j: &str| {
+        let scene = paper_car(
+            "[run]\nspeed_kmh = 10.0\nduration_s = 1.0\ntimestep_s = 0.001\n\
+             [[obstacle]]\nkind = \"log\"\nat_m = 1.0\ndiameter_m = 0.1\n",
+        )
+        .replacen(
+            "pitch_inertia_kg_m2 = 64.35",
+            &format!("pitch_inertia_kg_m2 = {j}"),
+            1,
+        );
+        let v = json(&on_scene("linear", &scene, &["--json"]));
+        let peak = |k: &str| v[k].as_f64().unwrap();
+        (peak("peak_heave_m"), peak("peak_pitch_rad"))
+    };
+    let (h, p) = peaks("1e-4");
+    for j in ["3e-5", "1e-6"] {
+        let (hj, pj) = peaks(j);
+        let (dh, dp) = (((hj - h) / h).abs(), ((pj - p) / p).abs());
+        eprintln!(
+            "J = {j}: heave {hj:.9}, pitch {pj:.9}; relative to J = 1e-4: {dh:.1e}, {dp:.1e}"
+        );
+        assert!(
+            dh < 1e-6 && dp < 4e-6,
+            "J = {j}: {hj}, {pj} against {h}, {p}"
+        );
+    }
+}
+
 /// On a flat road the linear response is 0: its range is floored at 5 mm / 5 mrad, and the
 /// engine's sag on its soft contacts (0.012 mm) is well inside the verdict's 5 %.
 #[test]
