@@ -289,6 +289,37 @@ fn a_body_of_vanishing_pitch_inertia_converges() {
     }
 }
 
+/// A measured profile whose first 10 km are flat: the rear input's onset is where the same
+/// bump, measured alone, puts it (the resampled grids share their points), and the search
+/// skips the flat kilometres, where it once scanned them at r/512 (111 s in a release
+/// build, over the time limit in a debug one).
+#[test]
+fn a_profile_after_ten_flat_kilometres_begins_where_its_bump_does() {
+    let onset = |csv: &str| {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(dir.path().join("road.csv"), csv).unwrap();
+        let scene = paper_car(
+            "[run]\nspeed_kmh = 1000.0\nduration_s = 40.0\ntimestep_s = 0.01\n\
+             [[obstacle]]\nkind = \"profile\"\nfile = \"road.csv\"\n",
+        );
+        let path = dir.path().join("scene.toml");
+        std::fs::write(&path, scene).unwrap();
+        let v = json(&halfcar_within(
+            &["linear", path.to_str().unwrap(), "--json"],
+            LIMIT,
+        ));
+        v["rear_input_onset_s"].as_f64().unwrap()
+    };
+    let bump = "10000,0\n10000.1,0.05\n10000.2,0\n";
+    let far = onset(&format!("x_m,height_m\n0,0\n{bump}"));
+    let alone = onset(&format!("x_m,height_m\n{bump}"));
+    // 10 km at 1000 km/h: the rear wheel, 1.338 m behind 0, meets the bump after 36 s.
+    assert!(
+        (far - alone).abs() < 1e-9 && (36.0..36.01).contains(&far),
+        "{far} vs {alone}"
+    );
+}
+
 /// On a flat road the linear response is 0: its range is floored at 5 mm / 5 mrad, and the
 /// engine's sag on its soft contacts (0.012 mm) is well inside the verdict's 5 %.
 #[test]

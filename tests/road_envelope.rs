@@ -504,3 +504,57 @@ fn zero_speed_scene_stands_still_and_bad_radius_is_an_error() {
     assert!(Envelope::new(&[], 0.0).is_err());
     assert!(Envelope::new(&[], f64::NAN).is_err());
 }
+
+/// Kilometres of constant road are skipped, not scanned: after a step up and a step down
+/// (their heights cancel, so the rise is 0 again) a log 4 km on is found where it is, the
+/// wheel touching it 2·sqrt(rR) before its centre; the scan once took 7e6 steps of r/512
+/// to get there.
+#[test]
+fn a_log_kilometres_past_cancelling_steps_is_found_where_it_is() {
+    let (c, big_r) = (4000.0, 0.2);
+    let e = env(&[
+        Shape::Step {
+            start_s_m: 1.0,
+            height_m: 0.05,
+        },
+        Shape::Step {
+            start_s_m: 2.0,
+            height_m: -0.05,
+        },
+        Shape::Circle {
+            centre_s_m: c,
+            radius_m: big_r,
+        },
+    ]);
+    assert_eq!(e.rise_m(3.0), 0.0, "the steps cancel");
+    let first = e.first_departure_s_m(3.0, 5000.0).unwrap();
+    let touch = c - 2.0 * (R_WHEEL * big_r).sqrt();
+    // To the bisection's 1e-12 of the position.
+    assert!((first - touch).abs() < 2e-12 * c, "{first} vs {touch}");
+}
+
+/// A measured profile that begins with 10 km of zeros departs where the same profile
+/// without them, starting 10 km on, does (to the 1e-12 relative bisection): the zeros are a
+/// constant stretch, skipped, where the scan once stepped through 1.8e7 steps of r/512.
+#[test]
+fn a_profile_after_kilometres_of_zeros_departs_where_its_shape_begins() {
+    let (dx, zeros) = (0.01, 1_000_000);
+    let shape: Vec<f64> = (0..50).map(|j| 0.002 * (j as f64 * 0.3).sin()).collect();
+    let padded: Vec<f64> = std::iter::repeat_n(0.0, zeros)
+        .chain(shape.iter().copied())
+        .collect();
+    let far = env(&[Shape::Samples {
+        start_s_m: 0.0,
+        dx_m: dx,
+        heights: padded.into(),
+    }]);
+    let start = dx * zeros as f64;
+    let near = env(&[Shape::Samples {
+        start_s_m: start,
+        dx_m: dx,
+        heights: shape.into(),
+    }]);
+    let a = far.first_departure_s_m(-1.0, 2.0 * start).unwrap();
+    let b = near.first_departure_s_m(-1.0, 2.0 * start).unwrap();
+    assert!(a > start - R_WHEEL && (a - b).abs() < 1e-7, "{a} vs {b}");
+}

@@ -272,20 +272,33 @@ impl Envelope {
     /// The first track position in [`from_s_m`, `to_s_m`] where the rise departs from zero,
     /// to ~1e-12 m, scanning in steps of r/512 and bisecting the first bracket. `None` if it
     /// stays zero there.
+    ///
+    /// Stretches over which the road is constant within the wheel's reach are skipped (the
+    /// rise cannot change there), so obstacles kilometres apart, or a measured profile's
+    /// kilometres of zeros, cost a step each, not millions. Every step advances (a tiny
+    /// wheel far down the road once stepped by less than the spacing of f64 and never
+    /// ended), and where shapes cancel (a rise held at 0 while they vary) the step doubles
+    /// after every [`SCAN_STEPS_PER_DOUBLING`] steps, so that the scan stays bounded.
     pub fn first_departure_s_m(&self, from_s_m: f64, to_s_m: f64) -> Option<f64> {
         if self.rise_m(from_s_m) != 0.0 {
             return Some(from_s_m);
         }
-        let step = self.radius_m / 512.0;
         let (first, last) = self.support_span_s_m()?;
-        let mut a = from_s_m;
-        // Far before the first shape the rise is zero: start the scan a step before it.
-        if first - a > 1e6 * step {
-            a = first - step;
-        }
         let to_s_m = to_s_m.min(last);
+        let fine = self.radius_m / 512.0;
+        let mut step = fine;
+        // Before the first shape the rise is zero: start the scan a step before it.
+        let mut a = from_s_m.max(first - step);
+        let mut steps = 0;
         while a < to_s_m {
-            let b = (a + step).min(to_s_m);
+            if let Some(next) = self.quiet_until(a).filter(|&n| n - fine > a) {
+                (a, step, steps) = (next - fine, fine, 0);
+                continue;
+            }
+            // At least one f64 spacing past `a` (ε·|a| is one or two; MSRV 1.85 has no next_up).
+            let b = (a + step)
+                .min(to_s_m)
+                .max(a + f64::EPSILON * a.abs().max(f64::MIN_POSITIVE));
             if self.rise_m(b) != 0.0 {
                 let (mut lo, mut hi) = (a, b);
                 // Relative to the position, and at most 200 halvings (below f64 spacing).
@@ -303,10 +316,38 @@ impl Envelope {
                 return Some(lo);
             }
             a = b;
+            steps += 1;
+            if steps % SCAN_STEPS_PER_DOUBLING == 0 {
+                step *= 2.0;
+            }
         }
         None
     }
+
+    /// Where something next comes within the wheel's reach of a centre at `x`, m, if the
+    /// road is constant within reach of `x`: the profile constant over [x − r, x + r] and no
+    /// log in reach, so the rise stays what it is at `x` until then. `None` also if nothing
+    /// comes at all.
+    fn quiet_until(&self, x: f64) -> Option<f64> {
+        let r = self.radius_m;
+        let mut next = self.profile.constant_until(x - r, x + r)?.map(|s| s - r);
+        for &(c, big_r) in &self.circles {
+            let (lo, hi) = (c - big_r - r, c + big_r + r);
+            if lo <= x && x <= hi {
+                return None;
+            }
+            if lo > x {
+                next = Some(next.map_or(lo, |n| n.min(lo)));
+            }
+        }
+        next
+    }
 }
+
+/// Steps of [`Envelope::first_departure_s_m`]'s scan at one step length while the road
+/// varies within reach and the rise stays 0 (10 000 fine steps are 5.7 m for the paper's
+/// 0.29 m wheel; a real departure comes within 1024).
+pub const SCAN_STEPS_PER_DOUBLING: usize = 10_000;
 
 impl Envelope {
     /// Where the rise can be non-zero, m: from the first shape's start less the wheel's reach

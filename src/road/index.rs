@@ -22,6 +22,40 @@ pub(crate) struct ProfileIndex {
     max_end: Vec<f64>,
     /// Shapes that keep a height after their extent (steps, ramps), in the road's order.
     lasting: Vec<usize>,
+    /// Each shape's stretches of constant height (runs of equal samples), m, sorted; empty
+    /// for the analytic shapes, which vary all over their extent.
+    constant_runs: Vec<Vec<(f64, f64)>>,
+}
+
+/// Fewest equal samples in a row that [`ProfileIndex`] keeps as a constant run: shorter
+/// runs cost the envelope's scan less than their bookkeeping.
+const MIN_CONSTANT_RUN: usize = 16;
+
+/// The stretches, m, over which a sampled profile is constant: runs of at least
+/// [`MIN_CONSTANT_RUN`] equal samples.
+fn constant_runs(shape: &Shape) -> Vec<(f64, f64)> {
+    let Shape::Samples {
+        start_s_m,
+        dx_m,
+        ref heights,
+    } = *shape
+    else {
+        return Vec::new();
+    };
+    let mut runs = Vec::new();
+    let mut j = 0;
+    while j < heights.len() {
+        let k = j + heights[j..]
+            .iter()
+            .take_while(|&&h| h == heights[j])
+            .count()
+            - 1;
+        if k - j + 1 >= MIN_CONSTANT_RUN {
+            runs.push((start_s_m + dx_m * j as f64, start_s_m + dx_m * k as f64));
+        }
+        j = k + 1;
+    }
+    runs
 }
 
 impl ProfileIndex {
@@ -38,12 +72,14 @@ impl ProfileIndex {
         let lasting = (0..shapes.len())
             .filter(|&i| matches!(shapes[i], Shape::Step { .. } | Shape::Ramp { .. }))
             .collect();
+        let constant_runs = shapes.iter().map(constant_runs).collect();
         ProfileIndex {
             shapes,
             by_start,
             extents,
             max_end,
             lasting,
+            constant_runs,
         }
     }
 
@@ -80,6 +116,24 @@ impl ProfileIndex {
             .rev()
             .take_while(|&j| self.max_end[j] >= lo)
             .any(|j| self.extents[self.by_start[j]].1 >= lo)
+    }
+
+    /// If the profile is constant over [`lo`, `hi`] (no shape's extent meets it, or only
+    /// within a constant run), where it may next change past `hi`, m: `Some(None)` if it
+    /// never does. `None` if it may vary within [`lo`, `hi`].
+    pub(crate) fn constant_until(&self, lo: f64, hi: f64) -> Option<Option<f64>> {
+        let k = self.by_start.partition_point(|&i| self.extents[i].0 <= hi);
+        let mut next = self.by_start.get(k).map(|&i| self.extents[i].0);
+        for i in self.overlapping(lo, hi) {
+            let runs = &self.constant_runs[i];
+            let r = runs.partition_point(|&(a, _)| a <= lo).checked_sub(1)?;
+            let end = runs[r].1;
+            if end < hi {
+                return None;
+            }
+            next = Some(next.map_or(end, |n| n.min(end)));
+        }
+        Some(next)
     }
 
     /// Indices of the shapes that can be non-zero anywhere in [`lo`, `hi`], in the road's
