@@ -320,6 +320,38 @@ fn a_profile_after_ten_flat_kilometres_begins_where_its_bump_does() {
     );
 }
 
+/// A car with tyres given by its equivalent stiffness a hair below the tyre's: the spring
+/// left in series, k·k_t/(k_t − k), was 4e18 N/m, and `modes` printed a pitch whose damped
+/// frequency (11.0 Hz) was above its natural one (2.7 Hz) and a negative damping ratio. That
+/// spring, and a wheel rate k·motion_ratio², are range-checked like a spring given directly.
+#[test]
+fn the_spring_beside_a_tyre_is_range_checked() {
+    let tyres = |front: &str, rear: &str| {
+        paper_car("[run]\nspeed_kmh = 20.0\nduration_s = 1.0\ntimestep_s = 0.001\n")
+            .replacen("stiffness_n_per_m = 18402.70", rear, 1)
+            .replacen("stiffness_n_per_m = 9859.46", front, 1)
+    };
+    let tyre = "unsprung_mass_kg = 15.0\ntyre_stiffness_n_per_m = 200000.0";
+    let ok = format!("stiffness_n_per_m = 18402.70\n{tyre}");
+    let hair = tyres(&format!("stiffness_n_per_m = 199999.99999999\n{tyre}"), &ok);
+    refused(
+        &on_scene("modes", &hair, &[]),
+        &[
+            "`vehicle.front.stiffness_n_per_m` = 199999.99999999",
+            "from 1e-6 to 1e9 N/m",
+        ],
+    );
+    let geared = format!("spring_stiffness_n_per_m = 1e9\nmotion_ratio = 2.0\n{tyre}");
+    refused(
+        &on_scene("modes", &tyres(&ok, &geared), &[]),
+        &[
+            "`vehicle.rear.spring_stiffness_n_per_m`",
+            "wheel rate",
+            "4e9 N/m",
+        ],
+    );
+}
+
 /// On a flat road the linear response is 0: its range is floored at 5 mm / 5 mrad, and the
 /// engine's sag on its soft contacts (0.012 mm) is well inside the verdict's 5 %.
 #[test]

@@ -123,15 +123,35 @@ fn spring(name: &'static str, a: &AxleSpec, tyre: Option<&Tyre>) -> Result<(f64,
                 });
             }
             let k_t = t.stiffness_n_per_m;
-            Ok((k_eq * k_t / (k_t - k_eq), k_eq))
+            let spring = k_eq * k_t / (k_t - k_eq);
+            let how = format!("a value whose spring in series with the {k_t} N/m tyre, k·k_t/(k_t − k),");
+            Ok((wheel_rate(key("stiffness_n_per_m"), k_eq, spring, &how)?, k_eq))
         }
         (None, Some(k), Some(t)) => {
-            let k = check(&key("spring_stiffness_n_per_m"), k, limits::STIFFNESS_N_PER_M)? * mr * mr;
+            let given = check(&key("spring_stiffness_n_per_m"), k, limits::STIFFNESS_N_PER_M)?;
+            let rate = given * mr * mr;
+            let how = "a value whose wheel rate, k·motion_ratio²,";
+            let k = wheel_rate(key("spring_stiffness_n_per_m"), given, rate, how)?;
             Ok((k, series_stiffness_n_per_m(k, t.stiffness_n_per_m)))
         }
         (Some(_), Some(_), _) => Err(keys_error(name, "give one of `stiffness_n_per_m` (the equivalent tyre + spring stiffness) and `spring_stiffness_n_per_m` (the wheel rate), not both".into())),
         (None, _, _) => Err(keys_error(name, "needs a spring: `stiffness_n_per_m` (the equivalent tyre + spring stiffness), or for a 4-DOF axle `spring_stiffness_n_per_m` (the wheel rate)".into())),
     }
+}
+
+/// The suspension spring at the wheel, `k` N/m, derived from the key's `given` value: within
+/// the stiffness range, as a spring given directly is. An equivalent stiffness a hair below
+/// the tyre's once left a 4e18 N/m spring, and modes with damped frequencies above their
+/// natural ones and a negative damping ratio.
+fn wheel_rate(key: String, given: f64, k: f64, how: &str) -> Result<f64, SceneError> {
+    if limits::STIFFNESS_N_PER_M.ok(k) {
+        return Ok(k);
+    }
+    Err(SceneError::OutOfRange {
+        key,
+        value: given,
+        allowed: format!("{how} is from 1e-6 to 1e9 N/m (here {k:e} N/m)"),
+    })
 }
 
 /// A motion ratio applies to a spring and damper at the shock, not to the equivalent stiffness.

@@ -73,7 +73,8 @@ impl Bound {
         }
     }
 
-    fn ok(self, v: f64) -> bool {
+    /// Whether `v` is within the bound.
+    pub(super) fn ok(self, v: f64) -> bool {
         let sign = match self.sign {
             Sign::Positive => v > 0.0,
             Sign::NonNegative => v >= 0.0,
