@@ -217,3 +217,53 @@ timestep_s = 0.001
     let got = rx.recv_timeout(std::time::Duration::from_secs(60));
     assert!(matches!(got, Ok(Err(_))), "{got:?}");
 }
+
+/// A 1 mg front wheel on a 1 GN/m tyre (both at their bounds) under the paper's body: its
+/// hop (1e15 /s²) dwarfs the body's modes, whose damped frequencies and ratios must still be
+/// those of a 0.1 g wheel, where the wheel is as stiffly tied to the road (both are far
+/// above the body). The eigenvalue solver's error is a fraction of the matrix's norm: it
+/// once put them 0.14 % off; balanced, they agree to 1e-6.
+#[test]
+fn a_wheel_of_a_milligram_on_a_stiff_tyre_leaves_the_body_modes_alone() {
+    let body = |unsprung: &str| {
+        let text = format!(
+            r#"
+name = "a milligram wheel"
+[vehicle]
+mass_kg = 103.5
+pitch_inertia_kg_m2 = 64.35
+[vehicle.front]
+cg_distance_m = 0.708
+stiffness_n_per_m = 9859.46
+damping_ratio = 0.4
+unsprung_mass_kg = {unsprung}
+tyre_stiffness_n_per_m = 1e9
+[vehicle.rear]
+cg_distance_m = 0.630
+stiffness_n_per_m = 18402.70
+damping_ratio = 0.4
+unsprung_mass_kg = 15.0
+tyre_stiffness_n_per_m = 200000.0
+[run]
+speed_kmh = 20.0
+duration_s = 1.0
+timestep_s = 0.001
+"#
+        );
+        let scene = Scene::from_toml_str(&text, std::path::Path::new("mg.toml")).unwrap();
+        let modes = modes(scene.vehicle()).unwrap();
+        modes
+            .into_iter()
+            .filter(|m| m.kind.is_body())
+            .map(|m| (m.damped_frequency_hz, m.damping_ratio))
+            .collect::<Vec<_>>()
+    };
+    let (mg, dg) = (body("1e-6"), body("1e-4"));
+    assert_eq!(mg.len(), 2);
+    for ((f, z), (f0, z0)) in mg.into_iter().zip(dg) {
+        assert!(
+            rel(f, f0) < 1e-6 && rel(z, z0) < 1e-6,
+            "{f} Hz, ζ {z} against {f0} Hz, ζ {z0}"
+        );
+    }
+}

@@ -110,6 +110,11 @@ macro_rules! sizes {
                 if !a.iter().all(|v| v.is_finite()) {
                     return None;
                 }
+                // Balanced where that lowers the norm (eigenvalues are unchanged by it): the
+                // solver's error is a fraction of the norm, so a 1 mg wheel's 1e15 /s² once
+                // put the body's damped modes 0.14 % off.
+                let (b, _) = balance(a);
+                let a = if b.norm() < a.norm() { b } else { a };
                 let schur = a.try_schur(f64::EPSILON, MAX_EIGEN_ITERATIONS)?;
                 Some(schur.complex_eigenvalues().iter().copied().collect())
             }
