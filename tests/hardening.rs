@@ -167,7 +167,7 @@ fn ten_thousand_bumps_finish() {
     assert!(v["peak_heave_m"].as_f64().unwrap().abs() > 1e-4);
 }
 
-/// A wheel of 1 µg: the contact cannot hold it against the suspension, and it used to fall
+/// A wheel of 1 mg: the contact cannot hold it against the suspension, and it used to fall
 /// 95 m through the road with exit 0.
 #[test]
 fn a_wheel_through_the_road_is_divergence() {
@@ -186,7 +186,7 @@ fn a_wheel_through_the_road_is_divergence() {
     );
 }
 
-/// A chassis of 1 µg on the paper's springs: the log throws it end over end.
+/// A chassis of 1 mg on the paper's springs: the log throws it end over end.
 #[test]
 fn a_chassis_turned_over_is_divergence() {
     let scene = paper_car(
@@ -195,6 +195,161 @@ fn a_chassis_turned_over_is_divergence() {
     )
     .replacen("mass_kg = 103.5", "mass_kg = 1e-6", 1);
     diverged(&on_scene("run", &scene, &[]), &["chassis turned over"]);
+}
+
+/// Values far below any vehicle's were once in range (a bound of "> 0"): a 1e-300 kg body
+/// printed NaN frequencies (`null` in `modes --json`), a 3.4e-241 kg wheel hung `modes` (its
+/// SVD spun), a 1e-77 m wheel hung `linear` (the envelope's scan stepped below the spacing
+/// of f64). From 1e-6 (kg, m, N/m) on, the derived values are finite; below, refused.
+#[test]
+fn vanishing_masses_lengths_and_stiffnesses_are_refused_with_their_key() {
+    let run = "[run]\nspeed_kmh = 20.0\nduration_s = 1.0\ntimestep_s = 0.001\n";
+    let body = paper_car(run).replacen("mass_kg = 103.5", "mass_kg = 1e-300", 1);
+    refused(
+        &on_scene("modes", &body, &[]),
+        &["`vehicle.mass_kg` = 1e-300", "allowed: 1e-6"],
+    );
+    let wheel = paper_car(run)
+        .replacen(
+            "cg_distance_m = 0.630",
+            "cg_distance_m = 0.630\nunsprung_mass_kg = 3.4e-241\ntyre_stiffness_n_per_m = 2e5",
+            1,
+        )
+        .replacen(
+            "cg_distance_m = 0.708",
+            "cg_distance_m = 0.708\nunsprung_mass_kg = 15.0\ntyre_stiffness_n_per_m = 2e5",
+            1,
+        );
+    refused(
+        &on_scene("modes", &wheel, &[]),
+        &[
+            "`vehicle.rear.unsprung_mass_kg` = 3.4e-241",
+            "allowed: 1e-6",
+        ],
+    );
+    let radius = format!(
+        "{}[[obstacle]]\nkind = \"washboard\"\nat_m = 1e-144\namplitude_m = 0.03\n\
+         wavelength_m = 1.0\ncount = 20\n",
+        paper_car(run).replacen(
+            "cg_distance_m = 0.630",
+            "cg_distance_m = 0.630\nwheel_radius_m = 1e-77",
+            1
+        )
+    );
+    refused(
+        &on_scene("linear", &radius, &[]),
+        &["`vehicle.rear.wheel_radius_m` = 1e-77", "allowed: 1e-6"],
+    );
+    let spring = paper_car(run).replacen(
+        "stiffness_n_per_m = 9859.46",
+        "stiffness_n_per_m = 1e-300",
+        1,
+    );
+    refused(
+        &on_scene("modes", &spring, &[]),
+        &[
+            "`vehicle.front.stiffness_n_per_m` = 1e-300",
+            "allowed: 1e-6",
+        ],
+    );
+}
+
+/// The paper's car over a 10 cm log with its pitch inertia shrunk toward 0: the pitch
+/// becomes a first-order lag (rate k_θ/c_θ, whatever J), so the response converges. Its
+/// state matrix times the step grows as 1/J; the exponential balances it, where J = 1e-6
+/// kg·m² (the bound) was refused as "cannot be exponentiated" and J = 3e-5 came out 0.9 %
+/// off. Measured: J = 1e-4 and 1e-6 differ by 1e-7 in heave, 4e-7 in pitch.
+#[test]
+fn a_body_of_vanishing_pitch_inertia_converges() {
+    let peaks = |j: &str| {
+        let scene = paper_car(
+            "[run]\nspeed_kmh = 10.0\nduration_s = 1.0\ntimestep_s = 0.001\n\
+             [[obstacle]]\nkind = \"log\"\nat_m = 1.0\ndiameter_m = 0.1\n",
+        )
+        .replacen(
+            "pitch_inertia_kg_m2 = 64.35",
+            &format!("pitch_inertia_kg_m2 = {j}"),
+            1,
+        );
+        let v = json(&on_scene("linear", &scene, &["--json"]));
+        let peak = |k: &str| v[k].as_f64().unwrap();
+        (peak("peak_heave_m"), peak("peak_pitch_rad"))
+    };
+    let (h, p) = peaks("1e-4");
+    for j in ["3e-5", "1e-6"] {
+        let (hj, pj) = peaks(j);
+        let (dh, dp) = (((hj - h) / h).abs(), ((pj - p) / p).abs());
+        eprintln!(
+            "J = {j}: heave {hj:.9}, pitch {pj:.9}; relative to J = 1e-4: {dh:.1e}, {dp:.1e}"
+        );
+        assert!(
+            dh < 1e-6 && dp < 4e-6,
+            "J = {j}: {hj}, {pj} against {h}, {p}"
+        );
+    }
+}
+
+/// A measured profile whose first 10 km are flat: the rear input's onset is where the same
+/// bump, measured alone, puts it (the resampled grids share their points), and the search
+/// skips the flat kilometres, where it once scanned them at r/512 (111 s in a release
+/// build, over the time limit in a debug one).
+#[test]
+fn a_profile_after_ten_flat_kilometres_begins_where_its_bump_does() {
+    let onset = |csv: &str| {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(dir.path().join("road.csv"), csv).unwrap();
+        let scene = paper_car(
+            "[run]\nspeed_kmh = 1000.0\nduration_s = 40.0\ntimestep_s = 0.01\n\
+             [[obstacle]]\nkind = \"profile\"\nfile = \"road.csv\"\n",
+        );
+        let path = dir.path().join("scene.toml");
+        std::fs::write(&path, scene).unwrap();
+        let v = json(&halfcar_within(
+            &["linear", path.to_str().unwrap(), "--json"],
+            LIMIT,
+        ));
+        v["rear_input_onset_s"].as_f64().unwrap()
+    };
+    let bump = "10000,0\n10000.1,0.05\n10000.2,0\n";
+    let far = onset(&format!("x_m,height_m\n0,0\n{bump}"));
+    let alone = onset(&format!("x_m,height_m\n{bump}"));
+    // 10 km at 1000 km/h: the rear wheel, 1.338 m behind 0, meets the bump after 36 s.
+    assert!(
+        (far - alone).abs() < 1e-9 && (36.0..36.01).contains(&far),
+        "{far} vs {alone}"
+    );
+}
+
+/// A car with tyres given by its equivalent stiffness a hair below the tyre's: the spring
+/// left in series, k·k_t/(k_t − k), was 4e18 N/m, and `modes` printed a pitch whose damped
+/// frequency (11.0 Hz) was above its natural one (2.7 Hz) and a negative damping ratio. That
+/// spring, and a wheel rate k·motion_ratio², are range-checked like a spring given directly.
+#[test]
+fn the_spring_beside_a_tyre_is_range_checked() {
+    let tyres = |front: &str, rear: &str| {
+        paper_car("[run]\nspeed_kmh = 20.0\nduration_s = 1.0\ntimestep_s = 0.001\n")
+            .replacen("stiffness_n_per_m = 18402.70", rear, 1)
+            .replacen("stiffness_n_per_m = 9859.46", front, 1)
+    };
+    let tyre = "unsprung_mass_kg = 15.0\ntyre_stiffness_n_per_m = 200000.0";
+    let ok = format!("stiffness_n_per_m = 18402.70\n{tyre}");
+    let hair = tyres(&format!("stiffness_n_per_m = 199999.99999999\n{tyre}"), &ok);
+    refused(
+        &on_scene("modes", &hair, &[]),
+        &[
+            "`vehicle.front.stiffness_n_per_m` = 199999.99999999",
+            "from 1e-6 to 1e9 N/m",
+        ],
+    );
+    let geared = format!("spring_stiffness_n_per_m = 1e9\nmotion_ratio = 2.0\n{tyre}");
+    refused(
+        &on_scene("modes", &tyres(&ok, &geared), &[]),
+        &[
+            "`vehicle.rear.spring_stiffness_n_per_m`",
+            "wheel rate",
+            "4e9 N/m",
+        ],
+    );
 }
 
 /// On a flat road the linear response is 0: its range is floored at 5 mm / 5 mrad, and the
