@@ -3,7 +3,7 @@
 use super::UsageError;
 use anyhow::{Context, Result};
 use halfcar::compare::{compare_kept, compare_streamed, AlignedSample, CompareOptions, Metrics};
-use halfcar::compare::{linear_input_name, CompareFigure};
+use halfcar::compare::{linear_input_column, linear_input_name, CompareFigure};
 use halfcar::engine::EngineRun;
 use halfcar::output::CsvStream;
 use halfcar::plot;
@@ -186,13 +186,7 @@ pub fn to_json(m: &Metrics, engine: &EngineRun) -> serde_json::Value {
 fn print_summary(out: &mut dyn Write, scene: &Scene, m: &Metrics) -> std::io::Result<()> {
     writeln!(out, "{}\n", super::text::one_line(scene.name()))?;
     // The linear model's input as it is: a prescribed pulse is not a road envelope.
-    let input = linear_input_name(scene);
-    let column = match input {
-        "road envelope" => "linear (env.)",
-        "prescribed pulse" => "linear (pulse)",
-        "free vibration" => "linear (free)",
-        _ => "linear (input)",
-    };
+    let (input, column) = (linear_input_name(scene), linear_input_column(scene));
     writeln!(
         out,
         "{:<30} {:>15} {:>15} {:>15}",

@@ -37,16 +37,26 @@ pub struct CompareFigure<'a> {
 /// one fed the engine's wheel paths), in words: "prescribed pulse" for the paper's input,
 /// "road envelope" for geometric obstacles, "free vibration" on a flat road.
 pub fn linear_input_name(scene: &Scene) -> &'static str {
+    linear_input(scene).0
+}
+
+/// [`linear_input_name`] as a table column's heading: "linear (pulse)", "linear (env.)".
+pub fn linear_input_column(scene: &Scene) -> &'static str {
+    linear_input(scene).1
+}
+
+/// The name and the column heading of what drives the linear model of `scene`.
+fn linear_input(scene: &Scene) -> (&'static str, &'static str) {
     let pulses = scene
         .obstacles
         .iter()
         .filter(|o| matches!(o, Obstacle::Pulse { .. }))
         .count();
     match (pulses, scene.obstacles.len() - pulses) {
-        (0, 0) => "free vibration",
-        (0, _) => "road envelope",
-        (_, 0) => "prescribed pulse",
-        _ => "pulse and road envelope",
+        (0, 0) => ("free vibration", "linear (free)"),
+        (0, _) => ("road envelope", "linear (env.)"),
+        (_, 0) => ("prescribed pulse", "linear (pulse)"),
+        _ => ("pulse and road envelope", "linear (input)"),
     }
 }
 

@@ -24,7 +24,7 @@
 mod figure;
 mod metrics;
 
-pub use figure::{linear_input_name, CompareFigure};
+pub use figure::{linear_input_column, linear_input_name, CompareFigure};
 pub use metrics::{
     CompareOptions, LiftOffJson, Metrics, ModelSummary, NRMSE_MIN_HEAVE_RANGE_M,
     NRMSE_MIN_PITCH_RANGE_RAD,
