@@ -732,12 +732,13 @@ fn rolling_deflection(name: &str, speed_kmh: f64, engine: &str) -> [f64; 2] {
 /// Without the spin correction ([engine] spin_correction = false) Rapier reads the rise of a
 /// contact point carried round by the spinning wheel, r·(ωh)²/2 a step, as a gap, and the
 /// spring settled compressed by 13.4 / 11.9 mm at 100 km/h and 0.35 / 0.30 mm at 20 km/h
-/// on the rigid wheels, and the 4-DOF rear by 0.14 mm at 100 km/h (docs/performance.md,
-/// `cargo run --release --example spring_offset`). Bound: the deflection at 20 and 100 km/h
-/// is within 0.01 mm of the deflection at rest, a sixth of what 4 iterations left at
-/// 20 km/h before the correction (0.06 mm) and a fifteenth at 100 km/h (0.15 mm); measured
-/// within 1 µm. The uncorrected car must miss it by over ten times, or the bound proves
-/// nothing.
+/// on the rigid wheels (docs/performance.md, `cargo run --release --example
+/// spring_offset`). Bound: the deflection at 20 and 100 km/h is within 0.01 mm of the
+/// deflection at rest, a sixth of what 4 iterations left at 20 km/h before the correction
+/// (0.06 mm) and a fifteenth at 100 km/h (0.15 mm); measured within 1 µm. The uncorrected
+/// rigid wheel must miss it by over ten times, or the bound proves nothing. A tread ring
+/// rolls outside Rapier's contact solver (src/engine/tread.rs), so it needs no correction:
+/// it keeps the bound with the correction off as well.
 #[test]
 fn rolling_cars_keep_their_static_deflection_at_one_iteration() {
     const BOUND_M: f64 = 1e-5;
@@ -762,6 +763,10 @@ fn rolling_cars_keep_their_static_deflection_at_one_iteration() {
             "{name} at 100 km/h without the spin correction: offset {:.4} mm",
             1e3 * worst
         );
-        assert!(worst > 10.0 * BOUND_M, "{name}: {worst}");
+        if name == "baja-4dof.toml" {
+            assert!(worst < BOUND_M, "{name}: {worst}");
+        } else {
+            assert!(worst > 10.0 * BOUND_M, "{name}: {worst}");
+        }
     }
 }

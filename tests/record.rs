@@ -763,11 +763,11 @@ fn a_car_with_tyres_records_its_hubs_and_tyres() {
 
 /// The hub frames lie on the suspension's axis in the chassis frame, at the suspension
 /// deflection, and at the engine's own hub height in the world; each tread ring stands the
-/// tyre deflection above its hub. Tolerances: positions are f32 in the engine (an ulp is
-/// 0.5 µm at 4 m down the road) and the suspension joint holds its locked axis to a few µm
-/// (measured: 3.2 µm at worst), but for the impacts on the log the tyre joint yields by
-/// millimetres across (measured: 2.8 mm at 0.31 s as the front tyre strikes the log's face
-/// at rim strike, 0.21 mm at the next worst sample). The hub's and the ring's heights are
+/// tyre deflection straight above its hub. Tolerances: positions are f32 in the engine (an
+/// ulp is 0.5 µm at 4 m down the road) and the suspension joint holds its locked axis to a
+/// few µm, but for the impacts on the log the rim stops strike the log's face on the hubs
+/// themselves and load the joint, which yields by tens of µm (measured: 35 µm at 0.58 s, the
+/// rear rim on the log's face; 22 µm at the front's). The hub's and the ring's heights are
 /// the engine's same f32 numbers, to f64 rounding.
 #[test]
 fn hub_frames_sit_on_the_suspension_and_the_tread_rings_above_them() {
@@ -837,7 +837,7 @@ fn hub_frames_sit_on_the_suspension_and_the_tread_rings_above_them() {
         }
     }
     assert!(
-        worst[0] < 2e-5,
+        worst[0] < 1e-4,
         "hub off its suspension deflection by {} m",
         worst[0]
     );
@@ -847,10 +847,10 @@ fn hub_frames_sit_on_the_suspension_and_the_tread_rings_above_them() {
         "tread ring height over the hub off by {} m",
         worst[2]
     );
-    across.sort_by(f64::total_cmp);
-    let (largest, next) = (across[across.len() - 1], across[across.len() - 2]);
-    assert!(largest < 5e-3, "tread ring {largest} m across its hub");
-    assert!(next < 5e-4, "a second impact sample {next} m across");
+    let largest = across.iter().copied().fold(0.0, f64::max);
+    // The ring is drawn at the engine's hub x, the hub frame on the suspension's axis: the
+    // same yield.
+    assert!(largest < 1e-4, "tread ring {largest} m across its hub");
 }
 
 #[test]

@@ -408,8 +408,9 @@ fn report_with_tyres_shows_wheel_hop_tyre_loads_and_tyre_warnings() {
     let engine_mm: f64 = verdict[at..at + verdict[at..].find(' ').unwrap()]
         .parse()
         .unwrap();
+    // At its rim stop, to within Rapier's allowed contact penetration (1 mm).
     assert!(
-        engine_mm > 72.5 && engine_mm < 100.0,
+        (engine_mm - 72.5).abs() < 1.0,
         "the engine's front tyre at its rim stop: {engine_mm} mm"
     );
     assert!(verdict.contains("mm, against its rim stop at 72.5 mm"));

@@ -382,3 +382,40 @@ fn a_motion_ratio_turns_the_shock_into_the_wheel_rate() {
     );
     assert_eq!(v["modes"].as_array().unwrap().len(), 4);
 }
+
+/// A car with tyres takes one solver iteration, and the engine a step short enough for its
+/// tyres: it applies their force once a step (src/engine/tread.rs). The linear model has no
+/// such limit, so `modes` takes the long step.
+#[test]
+fn a_car_with_tyres_needs_one_iteration_and_the_engine_a_short_step() {
+    let good = include_str!("../scenes/baja-4dof.toml");
+    let edit = |from: &str, to: &str| {
+        assert!(good.contains(from), "test setup: {from:?} not in the scene");
+        good.replacen(from, to, 1)
+    };
+    rejects(
+        &edit("[run]", "[engine]\nsolver_iterations = 3\n\n[run]"),
+        &["`engine.solver_iterations` = 3", "1 for a car with tyres"],
+    );
+    // √(60 000 N/m / 8 kg) = 86.6 rad/s: the step may be 11.5 ms at most.
+    let (_dir, path) = temp_scene("long.toml", edit("timestep_s = 0.001", "timestep_s = 0.02"));
+    let out = halfcar(&["run", path.to_str().unwrap()]);
+    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert_eq!(err.trim().lines().count(), 1, "one message: {err}");
+    for n in [
+        "`run.timestep_s` = 0.02 s",
+        "front tyre",
+        "at most 0.0115 s",
+    ] {
+        assert!(err.contains(n), "expected {n:?} in: {err}");
+    }
+    let out = halfcar(&["modes", path.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let (_dir, path) = temp_scene(
+        "short.toml",
+        edit("timestep_s = 0.001", "timestep_s = 0.011"),
+    );
+    let out = halfcar(&["run", path.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+}

@@ -11,7 +11,7 @@
 mod common;
 
 use common::{halfcar, json, ok, parse_csv, rel, scene_arg, scene_path, scene_text};
-use halfcar::compare::{compare, CompareOptions};
+use halfcar::compare::{compare, CompareOptions, Comparison};
 use halfcar::engine::{self, EngineRun};
 use halfcar::linear::response::respond;
 use halfcar::linear::summary::ResponseSummary;
@@ -353,39 +353,79 @@ fn paper_with_tyres_baja(rest: &str) -> Scene {
     Scene::from_toml_str(&format!("{car}{rest}"), Path::new("baja-4dof.toml")).unwrap()
 }
 
+/// The first lift-off of the engine's front wheel, s.
+fn first_front_lift_s(c: &Comparison) -> f64 {
+    c.engine
+        .lift_off
+        .iter()
+        .find(|l| l.wheel == AxleId::Front)
+        .expect("the front wheel lifts")
+        .start_s
+}
+
+/// Over a 10 cm log at 20 km/h neither tyre reaches its rim strike (the linear front tyre
+/// peaks at 55 mm, of 72.5), so both models are the same tyre until it would pull: the
+/// engine's front wheel leaves the road within 10 ms (a sixth of the wheel-hop period) of
+/// the linear tyre force's first zero. Measured: both at 0.377 s.
 #[test]
-fn over_the_log_the_linear_tyre_pulls_when_the_engine_wheel_lifts() {
+fn over_a_low_log_the_engine_wheel_lifts_when_the_linear_tyre_pulls() {
+    let s = paper_with_tyres_baja(
+        "[run]\nspeed_kmh = 20.0\nduration_s = 1.0\ntimestep_s = 0.001\n\
+         [[obstacle]]\nkind = \"log\"\nat_m = 2.0\ndiameter_m = 0.1\n",
+    );
+    let c = compare(&s, &CompareOptions::default()).unwrap();
+    assert!(c.metrics.linear_rim_strikes.is_empty());
+    let zero = first_crossing_below_s(&c.linear.t_s, &c.linear.front_tyre_force_n, 0.0).unwrap();
+    let lift = first_front_lift_s(&c);
+    eprintln!("10 cm log at 20 km/h: linear front tyre force crosses 0 at {zero:.4} s, the engine's front wheel lifts at {lift:.3} s");
+    assert!(
+        (lift - zero).abs() < 0.010,
+        "lift-off {lift} s, zero {zero} s"
+    );
+}
+
+/// Over the 40 cm log (scenes/baja-4dof.toml) the linear tyre passes its rim strike (it has
+/// no rim: it reaches 148 mm) and then pulls, and says both. The engine's rim stop holds the
+/// tyre at the rim strike, to within Rapier's allowed contact penetration (1 mm): the old
+/// joint-limit stop let it reach 86 mm. Until the strike both models are the same tyre, so
+/// the engine's wheel does not leave the road before it; the strike throws the hub up
+/// (measured: off the log 11 ms after the linear strike, docs/models.md).
+#[test]
+fn over_the_log_the_rim_stop_holds_and_the_linear_model_says_it_has_none() {
     let s = Scene::load(scene_path("baja-4dof.toml")).unwrap();
     let c = compare(&s, &CompareOptions::default()).unwrap();
     let m = &c.metrics;
     assert!(!m.linear_valid);
-    assert!(
-        m.reasons
-            .iter()
-            .any(|r| r.starts_with("linear model: front tyre force < 0")),
-        "{:?}",
-        m.reasons
-    );
-    assert!(!m.linear_tyre_pulls.is_empty());
+    for warning in [
+        "linear model: front tyre force < 0",
+        "linear model: front tyre deflection",
+    ] {
+        assert!(
+            m.reasons.iter().any(|r| r.starts_with(warning)),
+            "{warning}: {:?}",
+            m.reasons
+        );
+    }
     // A tyre only pushes: the engine's contact force never goes below 0.
     assert!(c.engine.min_tyre_force_n.iter().all(|f| *f >= 0.0));
-    // The linear model's front tyre force first crosses zero within 10 ms of the engine's
-    // front wheel leaving the road.
-    let zero = first_crossing_below_s(&c.linear.t_s, &c.linear.front_tyre_force_n, 0.0).unwrap();
-    let lift = c
-        .engine
-        .lift_off
+    let rim_m = s.vehicle().front.tyre.unwrap().max_deflection_m;
+    let deepest_m = c.engine.max_tyre_deflection_m.expect("a car with tyres")[0];
+    let strike = m
+        .linear_rim_strikes
         .iter()
-        .find(|l| l.wheel == AxleId::Front)
-        .unwrap();
+        .find(|r| r.wheel == "front")
+        .expect("the linear front tyre passes its rim strike");
+    let lift = first_front_lift_s(&c);
     eprintln!(
-        "log at 20 km/h: linear front tyre force crosses 0 at {zero:.4} s, the engine's front wheel lifts at {:.3} s",
-        lift.start_s
+        "log at 20 km/h: engine front tyre at most {:.2} mm (rim strike {:.1} mm); linear rim strike at {:.3} s, engine front lift-off at {lift:.3} s",
+        1e3 * deepest_m,
+        1e3 * rim_m,
+        strike.start_s
     );
+    assert!(deepest_m < rim_m + 1e-3, "{deepest_m} m");
     assert!(
-        (lift.start_s - zero).abs() < 0.010,
-        "lift-off {} s, zero {zero} s",
-        lift.start_s
+        lift >= strike.start_s,
+        "lift-off {lift} s before the strike"
     );
 }
 

@@ -82,12 +82,14 @@ pub fn run() -> i32 {
 }
 
 fn exit_code(e: &anyhow::Error) -> i32 {
+    use halfcar::engine::EngineError;
     if e.downcast_ref::<halfcar::scene::LoadError>().is_some()
         || e.downcast_ref::<UsageError>().is_some()
         || unsolvable(e)
+        || matches!(engine_error(e), Some(EngineError::StepTooLong { .. }))
     {
         2
-    } else if diverged(e) {
+    } else if engine_error(e).is_some() {
         3
     } else {
         1
@@ -102,16 +104,19 @@ fn unsolvable(e: &anyhow::Error) -> bool {
         || matches!(e.downcast_ref(), Some(ResponseError::Linear(_)))
 }
 
-/// Whether the error is the engine's divergence, however it reached the command.
-fn diverged(e: &anyhow::Error) -> bool {
+/// The engine's error, however it reached the command.
+fn engine_error(e: &anyhow::Error) -> Option<&halfcar::engine::EngineError> {
     use halfcar::compare::CompareError;
     use halfcar::report::ReportError;
-    e.downcast_ref::<halfcar::engine::EngineError>().is_some()
-        || matches!(e.downcast_ref(), Some(CompareError::Engine(_)))
-        || matches!(
-            e.downcast_ref(),
-            Some(ReportError::Compare(CompareError::Engine(_)))
-        )
+    e.downcast_ref::<halfcar::engine::EngineError>()
+        .or(match e.downcast_ref() {
+            Some(CompareError::Engine(x)) => Some(x),
+            _ => None,
+        })
+        .or(match e.downcast_ref() {
+            Some(ReportError::Compare(CompareError::Engine(x))) => Some(x),
+            _ => None,
+        })
 }
 
 fn completions(shell: clap_complete::Shell) -> anyhow::Result<()> {

@@ -1,24 +1,25 @@
 //! One car of a world: its road's colliders, the chassis, the wheels on their suspension
 //! joints, and its first sample.
 
+use super::tread::{self, Tread};
 use super::{drive, ground, suspension, EngineError, Sample};
 use crate::road::surface::Surface;
 use crate::road::Road;
 use crate::scene::{Drive, Scene, WheelShape};
-use crate::vehicle::{AxleId, Tyre, GRAVITY_M_S2};
+use crate::vehicle::{AxleId, GRAVITY_M_S2};
 use rapier3d::prelude::*;
 
-/// One wheel's bodies, joints and constants. `body` rolls on the road and carries the
-/// collider: the rigid wheel, or the tyre's tread ring of a car with tyres, whose hub rides
-/// on the suspension ([`TyreBodies`]).
+/// One wheel's body, joint and constants. `body` is the rigid wheel, which rolls on the road
+/// and carries its collider; or, with a tyre, the hub, which carries the rim stop and rides
+/// on the tread ring ([`Tread`]).
 #[derive(Debug, Clone)]
 pub(super) struct Wheel {
     pub(super) body: RigidBodyHandle,
     pub(super) collider: ColliderHandle,
     /// The suspension joint, chassis to the rigid wheel or to the hub.
     pub(super) joint: ImpulseJointHandle,
-    /// The hub and the tyre joint of a car with tyres.
-    pub(super) tyre: Option<TyreBodies>,
+    /// The tyre of a car with tyres.
+    pub(super) tread: Option<Tread>,
     /// Joint anchor on the chassis (the wheel centre at equilibrium), chassis frame, m.
     pub(super) anchor: Vector,
     pub(super) radius_m: f64,
@@ -26,16 +27,6 @@ pub(super) struct Wheel {
     pub(super) spin_rad: f64,
     /// Last raw spin angle, rad, in (−π, π].
     pub(super) last_raw_spin: f64,
-}
-
-/// A tyre's hub, which rides on the suspension; the tyre joint joins it to the tread ring.
-#[derive(Debug, Clone, Copy)]
-pub(super) struct TyreBodies {
-    pub(super) hub: RigidBodyHandle,
-    /// The tyre joint, hub to tread ring.
-    pub(super) joint: ImpulseJointHandle,
-    /// The hub's height at rest, m: the wheel radius less the static tyre deflection.
-    pub(super) hub_rest_height_m: f64,
 }
 
 /// One car of a world: its bodies, joints, road and last sample.
@@ -61,6 +52,8 @@ pub(super) struct Car {
     pub(super) origin_x_m: f64,
     /// The car's road colliders (moved with it).
     pub(super) road_colliders: Vec<ColliderHandle>,
+    /// The car's collision groups, for the tread rings' casts onto its road.
+    pub(super) groups: InteractionGroups,
     pub(super) sample: Sample,
 }
 
@@ -73,6 +66,7 @@ impl Car {
         scene: &Scene,
         groups: InteractionGroups,
     ) -> Result<Car, EngineError> {
+        tread::check_step(scene)?;
         let v = &scene.vehicle;
         let e = &scene.engine;
         let road = scene.road();
@@ -104,6 +98,7 @@ impl Car {
             drive_torque_nm: 0.0,
             origin_x_m: 0.0,
             road_colliders,
+            groups,
             sample: Sample::default(),
         };
         car.sample = car.initial_sample(world, scene);
@@ -119,9 +114,10 @@ impl Car {
         for axle in AxleId::BOTH {
             let w = &mut sample.wheels[axle as usize];
             w.in_contact = true;
+            // The tread ring has no mass.
             let rolling_kg = match v.axle(axle).tyre {
                 None => v.axle(axle).wheel_mass_kg,
-                Some(t) => tread_ring_mass_kg(&t),
+                Some(_) => 0.0,
             };
             w.normal_force_n = v.static_tyre_load_n(axle) + rolling_kg * GRAVITY_M_S2;
             w.force_n = v.static_load_n(axle) + v.axle(axle).stiffness_n_per_m * w.deflection_m;
@@ -189,8 +185,9 @@ fn chassis_body(scene: &Scene, chassis_x0: f64) -> RigidBodyBuilder {
         .can_sleep(false)
 }
 
-/// Inserts an axle's wheel: its body, its collider in `groups`, and its suspension joint to
-/// `chassis`, in that order; with a tyre, the hub first and the tyre joint last.
+/// Inserts an axle's wheel: its body (the rigid wheel, or the hub), its collider (the
+/// wheel's, or the hub's rim stop) in `groups`, and its suspension joint to `chassis`, in
+/// that order.
 fn insert_wheel(
     world: &mut PhysicsWorld,
     scene: &Scene,
@@ -215,36 +212,49 @@ fn insert_wheel(
         AxleId::Rear => scene.initial.rear_hub_m,
     };
     let centre = wheel_centre(scene, chassis_x0, anchor, hub_height + hub_start);
-    let hub = a
-        .tyre
-        .map(|t| world.insert_body(hub_body(scene, t.unsprung_mass_kg, centre)));
-    let tread = (centre.0, hub_height + static_deflection_m);
-    let body = world.insert_body(wheel_body(scene, axle, tread));
-    let collider = world.colliders.insert_with_parent(
-        wheel_collider(scene, r, groups),
-        body,
-        &mut world.bodies,
-    );
+    let (body, collider) = match a.tyre {
+        None => {
+            let body = world.insert_body(wheel_body(scene, axle, (centre.0, r)));
+            let collider = wheel_collider(scene, r, groups);
+            (
+                body,
+                world
+                    .colliders
+                    .insert_with_parent(collider, body, &mut world.bodies),
+            )
+        }
+        Some(t) => {
+            let body = world.insert_body(hub_body(scene, t.unsprung_mass_kg, centre));
+            let rim = tread::rim_collider(r, t.max_deflection_m, groups);
+            (
+                body,
+                world
+                    .colliders
+                    .insert_with_parent(rim, body, &mut world.bodies),
+            )
+        }
+    };
     let anchor = Vector::new(anchor.0 as f32, anchor.1 as f32, 0.0);
-    let suspended = hub.unwrap_or(body);
-    let joint = world.impulse_joints.insert(
-        chassis,
-        suspended,
-        suspension::joint(scene, axle, anchor),
-        true,
-    );
-    let tyre = hub.zip(a.tyre).map(|(hub, t)| TyreBodies {
-        hub,
-        joint: world
+    let joint =
+        world
             .impulse_joints
-            .insert(hub, body, suspension::tyre_joint(scene, &t), true),
-        hub_rest_height_m: hub_height,
+            .insert(chassis, body, suspension::joint(scene, axle, anchor), true);
+    let tread = a.tyre.map(|t| {
+        Tread::new(
+            &t,
+            r,
+            centre.1,
+            hub_height,
+            spin_inertia_kg_m2(scene, axle),
+            scene.engine.friction,
+            -scene.run.speed_m_s() / r,
+        )
     });
     Wheel {
         body,
         collider,
         joint,
-        tyre,
+        tread,
         anchor,
         radius_m: r,
         spin_rad: 0.0,
@@ -252,18 +262,9 @@ fn insert_wheel(
     }
 }
 
-/// Share of a 4-DOF axle's unsprung mass added as the tyre's tread ring, which carries the
-/// collider and rides on the road side of the tyre spring (`docs/models.md`).
-pub(super) const TREAD_RING_SHARE: f64 = 0.1;
-
 /// Share of a 4-DOF axle's unsprung mass that spins (wheel and tyre; upright and brake do
 /// not), taken as a disc for the tread ring's spin inertia.
 pub(super) const SPINNING_SHARE: f64 = 0.6;
-
-/// The tread ring's mass, kg.
-pub(super) fn tread_ring_mass_kg(t: &Tyre) -> f64 {
-    TREAD_RING_SHARE * t.unsprung_mass_kg
-}
 
 /// The spin inertia of an axle's rolling body about its axle, kg·m²: a disc of the rigid
 /// wheel's mass, or of the spinning share of the unsprung mass.
@@ -276,7 +277,8 @@ pub(super) fn spin_inertia_kg_m2(scene: &Scene, axle: AxleId) -> f64 {
 }
 
 /// A hub of `mass_kg` at `centre` (world x, y), m: it carries the unsprung mass, stays level
-/// (its rotations are locked: the tyre spring stays vertical) and moves at the scene speed.
+/// (its rotations are locked: the tyre spring and the rim stop stay vertical; the ring's
+/// spin is [`Tread`]'s) and moves at the scene speed.
 fn hub_body(scene: &Scene, mass_kg: f64, centre: (f64, f64)) -> RigidBodyBuilder {
     RigidBodyBuilder::dynamic()
         .translation(Vector::new(centre.0 as f32, centre.1 as f32, 0.0))
@@ -302,12 +304,11 @@ fn wheel_centre(scene: &Scene, chassis_x0: f64, anchor: (f64, f64), r: f64) -> (
     (px - s * lambda, py + c * lambda)
 }
 
-/// An axle's rolling body (the rigid wheel, or the tread ring) at `centre` (world x, y), m,
-/// rolling at the scene speed.
+/// An axle's rigid wheel at `centre` (world x, y), m, rolling at the scene speed.
 fn wheel_body(scene: &Scene, axle: AxleId, centre: (f64, f64)) -> RigidBodyBuilder {
     let a = scene.vehicle.axle(axle);
     let r = a.wheel_radius_m;
-    let m = a.tyre.map_or(a.wheel_mass_kg, |t| tread_ring_mass_kg(&t));
+    let m = a.wheel_mass_kg;
     let speed = scene.run.speed_m_s();
     let spin_inertia = spin_inertia_kg_m2(scene, axle) as f32;
     RigidBodyBuilder::dynamic()

@@ -44,15 +44,20 @@ impl Car {
                 nominal_x + DIVERGENCE_DISTANCE_M,
             ),
         };
+        let wheel = |i: usize, rigid, hub| {
+            let name = if self.wheels[i].tread.is_some() {
+                hub
+            } else {
+                rigid
+            };
+            (name, self.wheels[i].body)
+        };
         let bodies = [
             ("chassis", self.chassis),
-            ("front wheel", self.wheels[0].body),
-            ("rear wheel", self.wheels[1].body),
+            wheel(0, "front wheel", "front hub"),
+            wheel(1, "rear wheel", "rear hub"),
         ];
-        let hubs = [("front hub", 0), ("rear hub", 1)]
-            .into_iter()
-            .filter_map(|(name, i)| self.wheels[i].tyre.map(|t| (name, t.hub)));
-        for (name, h) in bodies.into_iter().chain(hubs) {
+        for (name, h) in bodies {
             let b = &world.bodies[h];
             let p = b.translation();
             let vel = b.linvel();
@@ -81,13 +86,16 @@ impl Car {
 }
 
 impl Car {
-    /// Every rolling body (wheel or tread ring) above the road by more than
+    /// Every rigid wheel, and every hub's rim stop, above the road by more than
     /// (1 − [`SINK_FRACTION`]) of its radius.
     fn check_wheels_above_the_road(&mut self, t: f64) -> Result<(), EngineError> {
         for (i, name) in [(0, "front wheel"), (1, "rear wheel")] {
             let w = &self.sample.wheels[i];
             let r = self.wheels[i].radius_m;
-            let sunk_m = self.surface.height_m(w.x_m) + r - w.y_m;
+            let centre_m = self.wheels[i]
+                .tread
+                .map_or(w.y_m, |t| w.y_m - w.tyre_deflection_m + t.max_deflection_m);
+            let sunk_m = self.surface.height_m(w.x_m) + r - centre_m;
             if sunk_m > SINK_FRACTION * r {
                 return Err(EngineError::Diverged {
                     t_s: t,

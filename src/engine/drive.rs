@@ -47,7 +47,8 @@ impl Car {
     }
 
     /// Sets the torque drive's torque for the coming step from the last sample; returns it,
-    /// N·m (0 for the rig).
+    /// N·m (0 for the rig). A rigid wheel takes it as a torque on its body; a tread ring's
+    /// spin takes it in [`Car::apply_treads`].
     pub(super) fn apply_drive(&self, world: &mut PhysicsWorld) -> f64 {
         if self.drive != Drive::Torque {
             return 0.0;
@@ -58,17 +59,45 @@ impl Car {
         // chassis' speed, until the solver gave way). Rolling without slip, rim speed and
         // car speed agree.
         let rear = &self.wheels[AxleId::Rear as usize];
-        let rim_speed_m_s = -(world.bodies[rear.body].angvel().z as f64) * rear.radius_m;
-        let error = self.speed_m_s - rim_speed_m_s;
+        let spin_rate_rad_s = rear
+            .tread
+            .map_or(world.bodies[rear.body].angvel().z as f64, |t| {
+                t.spin_rate_rad_s
+            });
+        let error = self.speed_m_s + spin_rate_rad_s * rear.radius_m;
         let tau =
             (self.drive_gain * error).clamp(-self.max_drive_torque_nm, self.max_drive_torque_nm);
-        let wheel = &mut world.bodies[rear.body];
-        wheel.reset_torques(false);
-        wheel.add_torque(Vector::new(0.0, 0.0, -tau as f32), false);
+        if rear.tread.is_none() {
+            let wheel = &mut world.bodies[rear.body];
+            wheel.reset_torques(false);
+            wheel.add_torque(Vector::new(0.0, 0.0, -tau as f32), false);
+        }
         let chassis = &mut world.bodies[self.chassis];
         chassis.reset_torques(false);
         chassis.add_torque(Vector::new(0.0, 0.0, tau as f32), false);
         tau
+    }
+
+    /// Before a step of `dt_s`: each tread ring's force, friction and spin
+    /// ([`super::tread::Tread::apply`]), the rear one driven by `drive_torque_nm`.
+    pub(super) fn apply_treads(
+        &mut self,
+        world: &mut PhysicsWorld,
+        drive_torque_nm: f64,
+        dt_s: f64,
+    ) {
+        for (i, w) in self.wheels.iter_mut().enumerate() {
+            let Some(tread) = w.tread.as_mut() else {
+                continue;
+            };
+            let tau = if i == AxleId::Rear as usize {
+                drive_torque_nm
+            } else {
+                0.0
+            };
+            tread.apply(&mut world.bodies[w.body], tau, dt_s);
+            w.spin_rad += tread.spin_rate_rad_s * dt_s;
+        }
     }
 
     /// For `drive = "torque"`: whether both wheel centres are past the end of the last

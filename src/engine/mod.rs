@@ -8,6 +8,11 @@
 //!   Lateral translation (z), roll and yaw are locked: the car is planar.
 //! - **Wheels**: dynamic bodies of the axle's `wheel_mass_kg` (spin inertia m r²/2, a disc)
 //!   with a ball or a cylinder collider of `wheel_radius_m` (`[engine] wheel_shape`).
+//! - **Tyres** (the 4-DOF car): the suspension carries a hub of the unsprung mass, which
+//!   rides on a massless tread ring (`src/engine/tread.rs`): the ring's rest on the road's colliders is
+//!   found by point projection after each step, its spring-damper force is applied to the
+//!   hub in the next, and a rim stop on the hub meets the road at the rim-strike deflection.
+//!   The car takes one solver iteration and a step within 1/√(k_t/m_u).
 //! - **Suspension**: one joint per wheel, free along the chassis' local y (travel) and about
 //!   the axle (z), every other axis locked. The travel carries a `MotorModel::ForceBased`
 //!   position motor of the axle's k and c, whose target is preloaded so that static
@@ -49,6 +54,7 @@ mod probe;
 mod sample;
 mod spin;
 mod suspension;
+mod tread;
 mod world;
 
 pub use collect::{Columns, LIFT_OFF_MERGE_STEPS, LIFT_OFF_MIN_GAP_M};
@@ -59,6 +65,7 @@ pub use suspension::motor_damping;
 pub use world::{share_a_world, Simulation, MAX_CARS_PER_WORLD};
 
 use crate::road::envelope::EnvelopeError;
+use crate::scene::error::short;
 use crate::scene::Scene;
 use collect::Collector;
 
@@ -85,12 +92,35 @@ pub enum EngineError {
     /// The road's envelope, which dates the rear wheel's input, could not be built.
     #[error(transparent)]
     Road(#[from] EnvelopeError),
+    /// The scene's step is too long for a tyre: the engine applies each tyre's force once a
+    /// step (symplectic Euler), which holds the tyre on its unsprung mass to 4 % in
+    /// frequency while √(k_t/m_u) times the step stays within 1, and goes unstable at 2.
+    #[error("`run.timestep_s` = {} s is too long for the engine: the {axle} tyre on its unsprung mass rings at {} rad/s (√(tyre_stiffness_n_per_m / unsprung_mass_kg)), and the engine, which applies a tyre's force once a step, needs a step of at most {} s", short(*timestep_s), short(three_figures(*omega_rad_s)), short(three_figures(*max_timestep_s)))]
+    StepTooLong {
+        /// `front` or `rear`.
+        axle: &'static str,
+        /// The scene's step, s.
+        timestep_s: f64,
+        /// √(k_t/m_u), rad/s.
+        omega_rad_s: f64,
+        /// The longest step allowed, s: 1/√(k_t/m_u).
+        max_timestep_s: f64,
+    },
     /// [`Simulation::step`] was called after the last step of the scene's duration.
     #[error("the run is finished ({steps} steps)")]
     Finished {
         /// Steps of the run.
         steps: usize,
     },
+}
+
+/// `v` to three significant figures, rounded toward zero (a limit stays within itself).
+fn three_figures(v: f64) -> f64 {
+    if v == 0.0 || !v.is_finite() {
+        return v;
+    }
+    let scale = 10f64.powi(2 - v.abs().log10().floor() as i32);
+    (v * scale).trunc() / scale
 }
 
 /// Runs a scene in the engine and collects every sample.

@@ -21,9 +21,7 @@ impl Car {
             return;
         }
         let shift = Vector::new(REBASE_AT_M as f32, 0.0, 0.0);
-        let hubs = self.wheels.iter().filter_map(|w| w.tyre.map(|t| t.hub));
-        let bodies = [self.chassis, self.wheels[0].body, self.wheels[1].body];
-        for h in bodies.into_iter().chain(hubs) {
+        for h in [self.chassis, self.wheels[0].body, self.wheels[1].body] {
             let b = &mut world.bodies[h];
             let t = b.translation() - shift;
             b.set_translation(t, false);

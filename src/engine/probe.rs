@@ -33,37 +33,53 @@ impl Car {
         let mut wheels = [WheelSample::default(); 2];
         for (i, w) in self.wheels.iter_mut().enumerate() {
             let wb = &world.bodies[w.body];
-            let p = wb.translation();
-            let hub = w.tyre.map_or(p, |t| world.bodies[t.hub].translation());
+            let hub = wb.translation();
             let rel = c_rot.inverse() * (hub - c_pos) - w.anchor;
-            let raw = angle_z(wb.rotation());
-            w.spin_rad += wrap_pi(raw - w.last_raw_spin);
-            w.last_raw_spin = raw;
-            let motor = |joint| {
-                world.impulse_joints.get(joint).map_or(0.0, |j| {
-                    j.data.motors[JointAxis::LinY as usize].impulse as f64
-                }) / self.substep_s
-            };
+            let force_n = world.impulse_joints.get(w.joint).map_or(0.0, |j| {
+                j.data.motors[JointAxis::LinY as usize].impulse as f64
+            }) / self.substep_s;
+            // The rigid wheel's contacts, or the rim stop's.
             let impulse: f64 = world
                 .narrow_phase
                 .contact_pairs_with(w.collider)
                 .map(|pair| pair.total_impulse_magnitude() as f64)
                 .sum();
-            wheels[i] = WheelSample {
-                x_m: p.x as f64 + self.origin_x_m,
-                y_m: p.y as f64,
-                spin_rad: w.spin_rad,
-                rise_m: p.y as f64 - w.radius_m,
-                hub_rise_m: w.tyre.map_or(p.y as f64 - w.radius_m, |t| {
-                    hub.y as f64 - t.hub_rest_height_m
-                }),
-                tyre_deflection_m: w.tyre.map_or(0.0, |_| (p.y - hub.y) as f64),
+            let mut wheel = WheelSample {
+                x_m: hub.x as f64 + self.origin_x_m,
+                y_m: hub.y as f64,
+                rise_m: hub.y as f64 - w.radius_m,
+                hub_rise_m: hub.y as f64 - w.radius_m,
                 deflection_m: rel.y as f64,
-                force_n: motor(w.joint),
+                force_n,
                 in_contact: impulse > 0.0,
                 normal_force_n: impulse / dt_s,
-                tyre_force_n: w.tyre.map_or(impulse / dt_s, |t| motor(t.joint)),
+                tyre_force_n: impulse / dt_s,
+                ..WheelSample::default()
             };
+            match w.tread.as_mut() {
+                None => {
+                    let raw = angle_z(wb.rotation());
+                    w.spin_rad += wrap_pi(raw - w.last_raw_spin);
+                    w.last_raw_spin = raw;
+                }
+                Some(tread) => {
+                    // Before the first step the broad phase has not run: the touch is the
+                    // one the tread was built with.
+                    if t > 0.0 {
+                        tread.cast(world, hub, w.radius_m, self.groups);
+                    }
+                    let d = tread.deflection_m();
+                    wheel.y_m += d;
+                    wheel.rise_m += d;
+                    wheel.hub_rise_m = hub.y as f64 - tread.hub_rest_height_m;
+                    wheel.tyre_deflection_m = d;
+                    wheel.tyre_force_n = tread.force_n(dt_s);
+                    wheel.in_contact |= tread.touch.is_some();
+                    wheel.normal_force_n += tread.contact_force(dt_s).length() as f64;
+                }
+            }
+            wheel.spin_rad = w.spin_rad;
+            wheels[i] = wheel;
         }
         Sample {
             t_s: t,

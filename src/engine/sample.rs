@@ -23,8 +23,9 @@ pub struct WheelSample {
     /// Hub (wheel-centre) rise from its rest height, m; the same as `rise_m` for a rigid
     /// wheel.
     pub hub_rise_m: f64,
-    /// Tyre deflection, m, positive compressed: the tread ring's height over the hub (0 for
-    /// a rigid wheel). The static load's deflection at rest.
+    /// Tyre deflection, m, positive compressed: the tread ring's height over the hub where
+    /// it rests on the road (0 off the road, and for a rigid wheel). The static load's
+    /// deflection at rest.
     pub tyre_deflection_m: f64,
     /// Suspension deflection from static equilibrium along the chassis' local y, m,
     /// positive in compression (wheel toward the body).
@@ -33,15 +34,15 @@ pub struct WheelSample {
     /// static load at equilibrium. From the force-based motor's impulse over the substep;
     /// bump-stop forces are not included.
     pub force_n: f64,
-    /// Whether the wheel touches anything: a contact impulse > 0 in the last step.
+    /// Whether the wheel touches anything: a contact impulse > 0 in the last step, or the
+    /// tread ring on the road.
     pub in_contact: bool,
-    /// Normal contact force on the wheel, N: the step's normal impulses over the step. The
-    /// tyre's force on the road; it can only push.
+    /// Normal contact force on the wheel, N: the step's normal impulses over the step, or
+    /// the road's whole force on the tread ring (its vertical part over the normal's) plus
+    /// the rim stop's. The tyre's force on the road; it can only push.
     pub normal_force_n: f64,
-    /// The tyre's spring-damper force on the hub, N, positive pushing it up (from the tyre
-    /// motor's impulse over the substep): the linear model's tyre force. The road's force
-    /// (`normal_force_n`) adds the tread ring's weight and inertia. For a rigid wheel, the
-    /// normal force.
+    /// The tyre's spring-damper force on the hub, N, positive pushing it up, k_t·δ + c_t·δ',
+    /// never below 0: the linear model's tyre force. For a rigid wheel, the normal force.
     pub tyre_force_n: f64,
 }
 

@@ -3,7 +3,7 @@
 //! rebound stops.
 
 use crate::scene::Scene;
-use crate::vehicle::{AxleId, Tyre};
+use crate::vehicle::AxleId;
 use rapier3d::prelude::*;
 
 /// Smallest share of k·h kept as numerical damping when c is (nearly) zero, so that the
@@ -60,23 +60,6 @@ pub(super) fn joint(scene: &Scene, axle: AxleId, anchor: Vector) -> GenericJoint
         joint = joint.limits(JointAxis::LinY, limits);
     }
     joint.build()
-}
-
-/// The tyre of an axle with tyres: from the hub to the tread ring along the hub's (level)
-/// y, a force-based spring-damper motor of exactly k_t and c_t whose free length is the
-/// ring centred on the hub, a stop there (the tyre cannot pull the ring back up: it only
-/// pushes), and a stop at the rim-strike deflection. The ring spins freely about the axle.
-pub(super) fn tyre_joint(scene: &Scene, t: &Tyre) -> GenericJoint {
-    let k = t.stiffness_n_per_m;
-    let damping = motor_damping(k, t.damping_ns_per_m, substep_s(scene));
-    GenericJointBuilder::new(JointAxesMask::LIN_X | JointAxesMask::LIN_Z)
-        .local_anchor1(Vector::ZERO)
-        .local_anchor2(Vector::ZERO)
-        .motor_model(JointAxis::LinY, MotorModel::ForceBased)
-        .motor_position(JointAxis::LinY, 0.0, k as f32, damping as f32)
-        .limits(JointAxis::LinY, [0.0, t.max_deflection_m as f32])
-        .contacts_enabled(false)
-        .build()
 }
 
 /// The travel's stops from `rebound_travel_m` and `bump_travel_m`, m along the chassis'

@@ -207,6 +207,7 @@ impl Simulation {
             car.rebase(&mut self.world);
             car.hold_rig(&mut self.world, now_s, self.done);
             car.drive_torque_nm = car.apply_drive(&mut self.world);
+            car.apply_treads(&mut self.world, car.drive_torque_nm, self.dt_s);
         }
         self.world.step_with_events(&self.hooks, &());
         self.done += 1;

@@ -36,7 +36,7 @@ pub(crate) use edit::exclusive_sibling;
 pub use edit::EditError;
 pub use error::{LoadError, SceneError};
 pub use obstacle::Obstacle;
-pub use settings::{Drive, EngineSettings, InitialState, Run, WheelShape, TYRED_SOLVER_ITERATIONS};
+pub use settings::{Drive, EngineSettings, InitialState, Run, WheelShape};
 pub use spec::SceneSpec;
 pub use validate::{DEFAULT_WHEEL_MASS_KG, DEFAULT_WHEEL_RADIUS_M, MAX_STEPS};
 

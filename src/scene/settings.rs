@@ -83,8 +83,8 @@ pub struct EngineSettings {
     pub wheel_width_m: f64,
     /// Tyre–road friction coefficient. Default 1.0.
     pub friction: f64,
-    /// Rapier solver iterations (substeps) per step. Default 1; 3 for a car with tyres
-    /// ([`TYRED_SOLVER_ITERATIONS`]).
+    /// Rapier solver iterations (substeps) per step. Default 1, and 1 for a car with tyres
+    /// (its tread force is applied once a step: `src/engine/tread.rs`).
     pub solver_iterations: usize,
     /// Rapier's stabilization iterations per solver iteration (the bias-free pass that takes
     /// back the velocity used to correct penetration). Default 1, Rapier's own; 0 is cheaper.
@@ -100,27 +100,6 @@ pub struct EngineSettings {
     /// solver tracks within a step (without it, a rolling wheel's spring settles compressed
     /// at one solver iteration: `docs/performance.md`). Default true.
     pub spin_correction: bool,
-}
-
-/// The default solver iterations of a car with tyres. Rapier 0.36 enables a joint limit only
-/// once it is passed at the start of a substep, so the tyre's rim-strike stop lets the tread
-/// ring through by its closing speed times the substep, then pushes it back at up to 3 m/s:
-/// at 1 and 2 iterations that throws the wheel off the log early (`docs/performance.md`).
-pub const TYRED_SOLVER_ITERATIONS: usize = 3;
-
-impl EngineSettings {
-    /// The defaults of a car with tyres (`has_tyres`) or of the paper's rigid wheel.
-    pub fn default_for(has_tyres: bool) -> EngineSettings {
-        let d = EngineSettings::default();
-        if has_tyres {
-            EngineSettings {
-                solver_iterations: TYRED_SOLVER_ITERATIONS,
-                ..d
-            }
-        } else {
-            d
-        }
-    }
 }
 
 impl Default for EngineSettings {

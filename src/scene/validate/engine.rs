@@ -4,13 +4,13 @@ use super::bounds::{check_int, check_opt, choice, limits};
 use crate::scene::spec::EngineSpec;
 use crate::scene::{Drive, EngineSettings, SceneError, WheelShape};
 
-/// The engine settings of `raw`, defaults where a key (or the whole table) is absent: those
-/// of a car with tyres when `has_tyres`.
+/// The engine settings of `raw`, defaults where a key (or the whole table) is absent; a car
+/// with tyres (`has_tyres`) takes one solver iteration.
 pub(super) fn engine(
     raw: Option<&EngineSpec>,
     has_tyres: bool,
 ) -> Result<EngineSettings, SceneError> {
-    let d = EngineSettings::default_for(has_tyres);
+    let d = EngineSettings::default();
     let Some(e) = raw else {
         return Ok(d);
     };
@@ -22,6 +22,13 @@ pub(super) fn engine(
         64,
         d.solver_iterations,
     )?;
+    if has_tyres && solver_iterations != 1 {
+        return Err(SceneError::OutOfRange {
+            key: key("solver_iterations"),
+            value: solver_iterations as f64,
+            allowed: "1 for a car with tyres: the engine applies the tyres' force once a step, and over more substeps it would feed the wheel hop energy (docs/models.md)".into(),
+        });
+    }
     let stabilization_iterations = check_int(
         "engine.stabilization_iterations",
         e.stabilization_iterations,
