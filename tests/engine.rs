@@ -674,7 +674,8 @@ fn fast_settings_keep_the_accuracy() {
 }
 
 /// The divergence check's sink threshold against what the shipped scenes do: every scene runs
-/// to its end (none diverges), and the deepest any wheel goes into the road is under a quarter
+/// to its end (none diverges), and the deepest any wheel (with a tyre, its rim stop) goes
+/// into the road is under a quarter
 /// of the threshold (`SINK_FRACTION`), so a wheel past it has gone through the road and is
 /// not merely pressed into it (docs/models.md, "Divergence"; measured 1.4 % of the radius).
 #[test]
@@ -689,10 +690,13 @@ fn shipped_scenes_keep_their_wheels_on_the_road() {
         let s = Scene::load(&path).unwrap();
         let road = s.road();
         let radius_m = AxleId::BOTH.map(|a| s.vehicle().axle(a).wheel_radius_m);
+        // With a tyre, the rim stop's ball: the hub raised by the rim-strike deflection.
+        let rim_m = AxleId::BOTH.map(|a| s.vehicle().axle(a).tyre.map(|t| t.max_deflection_m));
         let mut deepest = [0.0f64; 2];
         engine::run_observed(&s, &mut |x: &engine::Sample| {
             for (i, w) in x.wheels.iter().enumerate() {
-                let sunk_m = road.height_m(w.x_m) + radius_m[i] - w.y_m;
+                let centre_m = rim_m[i].map_or(w.y_m, |d| w.y_m - w.tyre_deflection_m + d);
+                let sunk_m = road.height_m(w.x_m) + radius_m[i] - centre_m;
                 deepest[i] = deepest[i].max(sunk_m / radius_m[i]);
             }
         })
