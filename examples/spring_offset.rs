@@ -50,7 +50,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ("4-DOF", "scenes/baja-4dof.toml"),
     ] {
         let vehicle = car_text(path)?;
-        for iterations in [1, 4] {
+        // A car with tyres takes one iteration only (`docs/models.md`).
+        let counts: &[usize] = if car == "4-DOF" { &[1] } else { &[1, 4] };
+        for &iterations in counts {
             for correction in [false, true] {
                 let mut row = format!("| {car} | {iterations} | {correction} |");
                 for v in SPEEDS_KMH {
