@@ -12,9 +12,10 @@ The equivalent models (MuJoCo is z-up; x forward), both read from the scene file
     wheel rate k_s = k_eq k_t / (k_t - k_eq) (halfcar's derivation from the equivalent
     stiffness) and the damper c (eq. 7 on k_eq); below it the tyre, a slide joint with k_t and
     c_t, preloaded by springref so that static equilibrium is exact, limited to deflections
-    from 0 (the tyre only pushes) to the rim strike (a quarter of the radius); it carries
-    halfcar's tread ring (10 % of the unsprung mass, spin inertia of a disc of 60 % of it, as
-    src/engine/car.rs) with a spin hinge and the sphere geom. Body at the front hub's height,
+    from 0 (the tyre only pushes) to the rim strike (a quarter of the radius); it carries a
+    tread ring (10 % of the unsprung mass, spin inertia of a disc of 60 % of it) with a spin
+    hinge and the sphere geom. MuJoCo's tyre joint needs a body below it; halfcar's tread
+    ring is massless (src/engine/tread.rs), its spin that of the same disc. Body at the front hub's height,
     each hub its wheel radius less the static tyre deflection above the road;
   - road: a plane; the log is a cylinder on a slide-x joint (1e5 kg, so its speed stays at -V:
     the road moves under the held car, the rig's frame of reference); it collides with the
@@ -44,8 +45,8 @@ import numpy as np
 
 G = 9.81
 SCENES = pathlib.Path(__file__).resolve().parents[2] / "scenes"
-# halfcar's engine (src/engine/car.rs): the tread ring's share of the unsprung mass, and the
-# share that spins (wheel and tyre), taken as a disc.
+# The tread ring under MuJoCo's tyre joint: its share of the unsprung mass (halfcar's ring
+# has none), and the share that spins (wheel and tyre), taken as a disc (src/engine/car.rs).
 TREAD_RING_SHARE = 0.1
 SPINNING_SHARE = 0.6
 # halfcar's defaults (src/vehicle.rs, docs/scene-format.md).
