@@ -552,6 +552,12 @@ fn cars_in_one_world_move_as_they_do_alone() {
     assert_eq!(together[6].climbed, Some(true));
     // Car 8 met its bump 70 m down the road, after its origin moved.
     assert!(together[8].peak_heave_m().abs() > 0.01);
+    each_as_alone(&scenes, together);
+}
+
+/// Every run of `together` (the scenes run as cars of one world) equals, bit for bit, the
+/// scene's run alone, but for the step cost.
+fn each_as_alone(scenes: &[Scene], together: Vec<engine::EngineRun>) {
     for (i, (scene, mut shared)) in scenes.iter().zip(together).enumerate() {
         let mut alone = engine::run(scene).unwrap();
         alone.step_cost_us = 0.0;
@@ -579,6 +585,38 @@ fn cars_in_one_world_move_as_they_do_alone() {
         }
         assert_eq!(alone, shared, "car {i}: runs differ");
     }
+}
+
+/// The same for cars with tyres (scenes/baja-4dof.toml's car): their tread rings find the
+/// road by point projection onto their own car's colliders only (the car's collision group),
+/// over the 40 cm log (the rim stop's contact), a bump, a washboard, a kicked hub and a bump
+/// met after the floating origin has moved.
+#[test]
+fn cars_with_tyres_in_one_world_move_as_they_do_alone() {
+    let text = common::scene_text("baja-4dof.toml");
+    let car = &text[..text.find("\n[run]").expect("the scene has a [run] table")];
+    let rests = [
+        "speed_kmh = 10.0\n[[obstacle]]\nkind = \"log\"\nat_m = 1.0\ndiameter_m = 0.4",
+        "speed_kmh = 15.0\n[[obstacle]]\nkind = \"bump\"\nat_m = 1.0\nheight_m = 0.05\nlength_m = 1.0",
+        "speed_kmh = 20.0\n[[obstacle]]\nkind = \"washboard\"\nat_m = 1.0\namplitude_m = 0.02\nwavelength_m = 0.5\ncount = 10",
+        "speed_kmh = 0.0\n[initial]\nfront_hub_m = 0.005",
+        "speed_kmh = 120.0\n[[obstacle]]\nkind = \"bump\"\nat_m = 70.0\nheight_m = 0.05\nlength_m = 1.0",
+    ];
+    let scenes: Vec<Scene> = rests
+        .iter()
+        .map(|rest| {
+            let t = format!("{car}\n[run]\nduration_s = 3.0\ntimestep_s = 0.001\n{rest}\n");
+            Scene::from_toml_str(&t, &scene_path("baja-4dof.toml")).unwrap()
+        })
+        .collect();
+    let together = engine::run_many(&scenes).unwrap();
+    // Car 0 strikes its rims on the log and is thrown; car 4 met its bump after its origin
+    // moved.
+    let rim_m = scenes[0].vehicle().front.tyre.unwrap().max_deflection_m;
+    assert!(together[0].max_tyre_deflection_m.unwrap()[0] > rim_m - 1e-3);
+    assert!(together[0].lift_off.iter().any(|l| l.max_gap_m > 0.2));
+    assert!(together[4].peak_heave_m().abs() > 0.01);
+    each_as_alone(&scenes, together);
 }
 
 /// Scenes that disagree on a world setting cannot share a world: the error names the key.
