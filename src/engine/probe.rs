@@ -68,14 +68,7 @@ impl Car {
                     if t > 0.0 {
                         tread.cast(world, hub, w.radius_m, self.groups);
                     }
-                    let d = tread.deflection_m();
-                    wheel.y_m += d;
-                    wheel.rise_m += d;
-                    wheel.hub_rise_m = hub.y as f64 - tread.hub_rest_height_m;
-                    wheel.tyre_deflection_m = d;
-                    wheel.tyre_force_n = tread.force_n(dt_s);
-                    wheel.in_contact |= tread.touch.is_some();
-                    wheel.normal_force_n += tread.contact_force(dt_s).length() as f64;
+                    tread.fill(&mut wheel, hub.y as f64, dt_s);
                 }
             }
             wheel.spin_rad = w.spin_rad;

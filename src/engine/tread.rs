@@ -20,7 +20,7 @@
 //! explicit, as a spring's force is in symplectic Euler: stable while the tyre's hop
 //! frequency is well below the step's (`run.timestep_s` is checked against it).
 
-use super::EngineError;
+use super::{EngineError, WheelSample};
 use crate::scene::Scene;
 use crate::vehicle::{AxleId, Tyre};
 use rapier3d::prelude::*;
@@ -161,6 +161,19 @@ impl Tread {
                 normal,
             })
             .filter(|t| t.deflection_m > 0.0);
+    }
+
+    /// Fills the tyre's part of `wheel`, whose rigid-body part is the hub's at height
+    /// `hub_y_m`: the ring's height and rise, the deflection and the forces.
+    pub(super) fn fill(&self, wheel: &mut WheelSample, hub_y_m: f64, dt_s: f64) {
+        let d = self.deflection_m();
+        wheel.y_m += d;
+        wheel.rise_m += d;
+        wheel.hub_rise_m = hub_y_m - self.hub_rest_height_m;
+        wheel.tyre_deflection_m = d;
+        wheel.tyre_force_n = self.force_n(dt_s);
+        wheel.in_contact |= self.touch.is_some();
+        wheel.normal_force_n += self.contact_force(dt_s).length() as f64;
     }
 
     /// Before a step of `dt_s`: the tyre force on `hub` for the step, the drive's torque
