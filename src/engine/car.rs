@@ -52,7 +52,7 @@ pub(super) struct Car {
     pub(super) origin_x_m: f64,
     /// The car's road colliders (moved with it).
     pub(super) road_colliders: Vec<ColliderHandle>,
-    /// The car's collision groups, for the tread rings' casts onto its road.
+    /// The car's collision groups, for setting the tread rings on its road.
     pub(super) groups: InteractionGroups,
     pub(super) sample: Sample,
 }
@@ -213,27 +213,18 @@ fn insert_wheel(
     };
     let centre = wheel_centre(scene, chassis_x0, anchor, hub_height + hub_start);
     let (body, collider) = match a.tyre {
-        None => {
-            let body = world.insert_body(wheel_body(scene, axle, (centre.0, r)));
-            let collider = wheel_collider(scene, r, groups);
-            (
-                body,
-                world
-                    .colliders
-                    .insert_with_parent(collider, body, &mut world.bodies),
-            )
-        }
-        Some(t) => {
-            let body = world.insert_body(hub_body(scene, t.unsprung_mass_kg, centre));
-            let rim = tread::rim_collider(r, t.max_deflection_m, groups);
-            (
-                body,
-                world
-                    .colliders
-                    .insert_with_parent(rim, body, &mut world.bodies),
-            )
-        }
+        None => (
+            world.insert_body(wheel_body(scene, axle, (centre.0, r))),
+            wheel_collider(scene, r, groups),
+        ),
+        Some(t) => (
+            world.insert_body(hub_body(scene, t.unsprung_mass_kg, centre)),
+            tread::rim_collider(r, t.max_deflection_m, groups),
+        ),
     };
+    let collider = world
+        .colliders
+        .insert_with_parent(collider, body, &mut world.bodies);
     let anchor = Vector::new(anchor.0 as f32, anchor.1 as f32, 0.0);
     let joint =
         world

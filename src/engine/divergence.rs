@@ -92,9 +92,9 @@ impl Car {
         for (i, name) in [(0, "front wheel"), (1, "rear wheel")] {
             let w = &self.sample.wheels[i];
             let r = self.wheels[i].radius_m;
-            let centre_m = self.wheels[i]
-                .tread
-                .map_or(w.y_m, |t| w.y_m - w.tyre_deflection_m + t.max_deflection_m);
+            let centre_m = self.wheels[i].tread.map_or(w.y_m, |t| {
+                w.y_m - w.tyre_deflection_m + t.tyre.max_deflection_m
+            });
             let sunk_m = self.surface.height_m(w.x_m) + r - centre_m;
             if sunk_m > SINK_FRACTION * r {
                 return Err(EngineError::Diverged {

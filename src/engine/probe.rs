@@ -66,7 +66,7 @@ impl Car {
                     // Before the first step the broad phase has not run: the touch is the
                     // one the tread was built with.
                     if t > 0.0 {
-                        tread.cast(world, hub, w.radius_m, self.groups);
+                        tread.settle(world, hub, w.radius_m, self.groups);
                     }
                     tread.fill(&mut wheel, hub.y as f64, dt_s);
                 }

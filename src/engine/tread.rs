@@ -1,10 +1,11 @@
 //! The tyre of a car with tyres: a massless tread ring of the wheel's radius under the hub,
 //! on a vertical spring-damper of k_t and c_t (`docs/models.md`).
 //!
-//! - **Where the ring touches**: after each step the ring's ball is cast straight down onto
-//!   the road's colliders at the hub's x. Where it first meets them is where a rigid ring
-//!   would rest: the road's envelope, the input the linear model sees. The tyre deflection
-//!   is the ring's height there over the hub; no hit means the tyre is off the road.
+//! - **Where the ring touches**: after each step the ring's ball is set on the road's
+//!   colliders at the hub's x, by Newton steps on the exact distance to them ([`rest_on`]):
+//!   where a rigid ring would rest, the road's envelope, the input the linear model sees. The
+//!   tyre deflection is the ring's height there over the hub; a ring clear of the road at the
+//!   hub's height is off it.
 //! - **The force** of the coming step: k_t·δ + c_t·δ', never below 0 (a tyre only pushes),
 //!   along the road's normal at the touch, so that its vertical part is the spring's and its
 //!   horizontal part the one the ring's axle would carry. It acts through the ring's centre.
@@ -64,12 +65,8 @@ pub(super) struct Touch {
 /// One wheel's tyre: its constants, the ring's spin, and its last touch.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Tread {
-    /// Tyre stiffness k_t, N/m.
-    pub(super) stiffness_n_per_m: f64,
-    /// Tyre damping c_t, N·s/m.
-    pub(super) damping_ns_per_m: f64,
-    /// The rim-strike deflection, m.
-    pub(super) max_deflection_m: f64,
+    /// The axle's tyre: k_t, c_t and the rim-strike deflection.
+    pub(super) tyre: Tyre,
     /// The hub's height at rest, m: the wheel radius less the static tyre deflection.
     pub(super) hub_rest_height_m: f64,
     /// Spin inertia of what rolls with the ring, kg·m².
@@ -103,9 +100,7 @@ impl Tread {
             normal: Vector::Y,
         });
         Tread {
-            stiffness_n_per_m: t.stiffness_n_per_m,
-            damping_ns_per_m: t.damping_ns_per_m,
-            max_deflection_m: t.max_deflection_m,
+            tyre: *t,
             hub_rest_height_m,
             spin_inertia_kg_m2,
             friction,
@@ -127,7 +122,7 @@ impl Tread {
             return 0.0;
         }
         let rate = (d - self.previous_deflection_m) / dt_s;
-        (self.stiffness_n_per_m * d + self.damping_ns_per_m * rate).max(0.0)
+        (self.tyre.stiffness_n_per_m * d + self.tyre.damping_ns_per_m * rate).max(0.0)
     }
 
     /// The road's whole force on the ring, N (world frame): [`Tread::force_n`] along the
@@ -144,7 +139,7 @@ impl Tread {
 
     /// Finds where the ring's ball of `radius_m` rests on the fixed colliders in `groups`
     /// at the hub `hub` (world position), and keeps the touch.
-    pub(super) fn cast(
+    pub(super) fn settle(
         &mut self,
         world: &PhysicsWorld,
         hub: Vector,
@@ -185,14 +180,15 @@ impl Tread {
         let Some(t) = self.touch else {
             return;
         };
-        hub.add_force(self.contact_force(dt_s), false);
+        let force = self.contact_force(dt_s);
+        hub.add_force(force, false);
         let lever = t.lever;
         let tangent = Vector::new(t.normal.y, -t.normal.x, 0.0);
         // The slip: the ring's surface speed at the touch along the road.
         let arm = lever.cross(tangent).z as f64;
         let slip = hub.linvel().dot(tangent) as f64 + self.spin_rate_rad_s * arm;
         let mobility = arm * arm / self.spin_inertia_kg_m2 + 1.0 / hub.mass() as f64;
-        let cap = self.friction * self.contact_force(dt_s).length() as f64 * dt_s;
+        let cap = self.friction * force.length() as f64 * dt_s;
         let impulse = (-slip / mobility).clamp(-cap, cap);
         self.spin_rate_rad_s += impulse * arm / self.spin_inertia_kg_m2;
         hub.apply_impulse(tangent * impulse as f32, false);
